@@ -382,6 +382,11 @@ class SizingProblem(_Strict):
     load_cases: tuple[LoadCaseSpec, ...] = Field(min_length=1)
     objective: ObjectiveSpec = ObjectiveSpec()
     options: OptionsSpec = OptionsSpec()
+    # Tables read and validated by the modules that use them (seatopt.robust: the
+    # uncertainty model of a Monte Carlo study; seatopt.pareto: a front's defaults), so
+    # that a sizing file can carry them without this schema knowing their keys.
+    robust: dict[str, Any] | None = None
+    pareto: dict[str, Any] | None = None
     source: str = ""
 
 
