@@ -9,6 +9,7 @@ import sys
 from pathlib import Path
 
 from . import __version__, pulses
+from .executor import write_atomic
 from .problem import ProblemError, build_pulse, build_seat, load
 from .units import G0
 
@@ -18,12 +19,6 @@ __all__ = ["main"]
 def _plot_step(pulse) -> float:
     """Output spacing for a time-history plot: about 2000 points over the pulse."""
     return max(pulse.end, 1e-3) / 2000
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(text)
-    tmp.replace(path)
 
 
 def _cmd_simulate(args: argparse.Namespace) -> int:
@@ -55,7 +50,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if args.out:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
-        _write_atomic(out / "simulation.json", json.dumps(summary, indent=2))
+        write_atomic(out / "simulation.json", json.dumps(summary, indent=2))
         fig = time_history(tr, title=problem.title)
         fig.savefig(out / "time-history.png", dpi=120)
         if not args.json:
@@ -101,7 +96,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     if args.out:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
-        _write_atomic(out / "result.json", json.dumps(summary, indent=2))
+        write_atomic(out / "result.json", json.dumps(summary, indent=2))
         written = _solution_plots(sizing, result, out)
         if not args.json:
             print(f"\nwrote {out / 'result.json'}" + "".join(f", {w}" for w in written))

@@ -1,0 +1,696 @@
+"""Running many independent points: in-process, in worker processes, or on a Dask cluster.
+
+A *sweep* evaluates one function at many points (Monte Carlo samples, the points of a
+Pareto front, a parameter grid) and keeps what it has:
+
+- :class:`Executor` hides where the work runs behind one ``submit`` / ``as_completed``
+  interface: in this process (``workers=1``, the default: no pickling, easiest to debug),
+  in ``workers`` processes on this machine (:mod:`concurrent.futures`), or on a Dask
+  distributed cluster (``dask="tcp://host:8786"``).  The sweep's code path is the same.
+- :class:`Progress` draws a progress bar with the rate and an estimated time to go on
+  stderr for every sweep that lasts more than a couple of seconds.
+- :class:`Checkpoint` appends one JSON line per finished point (flushed and fsynced), so
+  that Ctrl-C or a crash loses at most the points being computed; ``resume=True`` skips the
+  points it holds.
+- :func:`write_atomic` writes result files through a temporary file in the same folder and
+  :func:`os.replace`, so an interrupted run leaves either the old file or the new one.
+
+Example
+-------
+>>> from seatopt.executor import Executor, sweep
+>>> with Executor(workers=2) as ex:                                   # doctest: +SKIP
+...     res = sweep(simulate_one, samples, executor=ex, checkpoint="out/points.jsonl")
+>>> res.done, res.failed, res.interrupted                             # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import re
+import signal
+import sys
+import tempfile
+import time
+import traceback
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, TextIO
+
+__all__ = [
+    "write_atomic",
+    "Progress",
+    "Checkpoint",
+    "CheckpointError",
+    "Executor",
+    "SweepResult",
+    "sweep",
+    "add_arguments",
+    "executor_from_args",
+]
+
+
+# --------------------------------------------------------------------------- atomic files
+
+
+def _umask() -> int:
+    # os.umask can only be read by setting it; done once, at import, before any threads.
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+_FILE_MODE = 0o666 & ~_umask()
+
+
+def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
+    """Write ``data`` to ``path`` so that the file is never seen half-written.
+
+    The data go to a temporary file in the same folder (same file system), which is flushed,
+    fsynced and then renamed over ``path`` with :func:`os.replace` (atomic on POSIX and
+    Windows).  If anything fails, the temporary file is removed and ``path`` keeps its old
+    content.  Text is written as UTF-8.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file to write; its folder must exist.
+    data : str or bytes
+        The whole new content.
+    """
+    path = Path(path)
+    payload = data.encode("utf-8") if isinstance(data, str) else bytes(data)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(payload)
+            f.flush()
+            os.fsync(f.fileno())
+        # mkstemp creates the file 0600; give it the mode a plain open() would have.
+        os.chmod(tmp, _FILE_MODE)
+        os.replace(tmp, path)
+    except BaseException:
+        with _suppress_os_error():
+            os.unlink(tmp)
+        raise
+
+
+class _suppress_os_error:
+    def __enter__(self):
+        return self
+
+    def __exit__(self, kind, exc, tb):
+        return kind is not None and issubclass(kind, OSError)
+
+
+# --------------------------------------------------------------------------- progress
+
+
+def _clock(seconds: float) -> str:
+    """``h:mm:ss`` (or ``m:ss`` under an hour) of a duration in seconds."""
+    if not math.isfinite(seconds):
+        return "?"
+    s = int(round(seconds))
+    h, rest = divmod(s, 3600)
+    m, s = divmod(rest, 60)
+    return f"{h}:{m:02d}:{s:02d}" if h else f"{m}:{s:02d}"
+
+
+class Progress:
+    """A progress bar with rate and ETA on stderr.
+
+    Nothing is shown during the first ``min_seconds`` (a short sweep stays quiet).  On a
+    terminal the bar is redrawn in place (at most ten times a second); otherwise (a log
+    file, CI) a line is printed when the bar first shows, at each tenth of the work done
+    and whenever the last line is 30 s old.  ``close()`` prints the final count and the
+    elapsed time if anything was shown.  Also a context manager.
+
+    Parameters
+    ----------
+    total : int
+        Number of points to do.
+    label : str
+        Shown before the count.
+    min_seconds : float
+        Stay silent for this long (s).
+    stream : text file, optional
+        Where to draw (default ``sys.stderr``, looked up when drawing).
+    """
+
+    _TTY_INTERVAL = 0.1  # s between redraws on a terminal
+    _LOG_INTERVAL = 30.0  # s between lines in a log, at the latest
+    _WIDTH = 24  # characters of the bar
+
+    def __init__(
+        self,
+        total: int,
+        label: str = "",
+        *,
+        min_seconds: float = 2.0,
+        stream: TextIO | None = None,
+    ):
+        if total < 0:
+            raise ValueError(f"progress: total must be non-negative, got {total}")
+        self.total = int(total)
+        self.label = label
+        self.min_seconds = float(min_seconds)
+        self.done = 0
+        self._stream = stream
+        self._t0 = time.monotonic()
+        self._last_draw = -math.inf
+        self._last_tenth = 0
+        self._shown = False
+        self._closed = False
+
+    @property
+    def stream(self) -> TextIO:
+        return self._stream if self._stream is not None else sys.stderr
+
+    def update(self, n: int = 1) -> None:
+        """Count ``n`` more points done, and redraw if it is time to."""
+        self.done += n
+        now = time.monotonic()
+        if now - self._t0 < self.min_seconds or self._closed:
+            return
+        if self._is_tty():
+            if now - self._last_draw >= self._TTY_INTERVAL or self.done >= self.total:
+                self._draw(now, "\r")
+        else:
+            # A line when first shown, at each tenth crossed and when one is 30 s old; the
+            # last line is close()'s.
+            tenth = math.floor(10 * self.done / self.total) if self.total else 10
+            stale = now - self._last_draw >= self._LOG_INTERVAL
+            if self.done < self.total and (tenth > self._last_tenth or stale):
+                self._last_tenth = tenth
+                self._draw(now, "")
+
+    def close(self) -> None:
+        """Print the final line (only if the bar was shown)."""
+        if self._closed:
+            return
+        self._closed = True
+        if self._shown:
+            elapsed = time.monotonic() - self._t0
+            prefix = "\r" if self._is_tty() else ""
+            tail = "\033[K" if self._is_tty() else ""
+            self.stream.write(
+                f"{prefix}{self._head()}{self.done}/{self.total} in {_clock(elapsed)}{tail}\n"
+            )
+            self.stream.flush()
+
+    def __enter__(self) -> Progress:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def line(self, now: float | None = None) -> str:
+        """The progress text: label, bar, done/total, percentage, rate and ETA."""
+        now = time.monotonic() if now is None else now
+        elapsed = max(now - self._t0, 1e-9)
+        rate = self.done / elapsed
+        left = self.total - self.done
+        eta = left / rate if rate > 0 else math.inf
+        fraction = self.done / self.total if self.total else 1.0
+        filled = int(round(self._WIDTH * min(fraction, 1.0)))
+        bar = "#" * filled + "." * (self._WIDTH - filled)
+        return (
+            f"{self._head()}[{bar}] {self.done}/{self.total} {100 * fraction:5.1f} % "
+            f"{rate:.3g}/s ETA {_clock(eta)}"
+        )
+
+    def _head(self) -> str:
+        return f"{self.label}: " if self.label else ""
+
+    def _draw(self, now: float, prefix: str) -> None:
+        end = "\033[K" if prefix else "\n"  # clear the rest of a redrawn line
+        self.stream.write(prefix + self.line(now) + end)
+        self.stream.flush()
+        self._shown = True
+        self._last_draw = now
+
+    def _is_tty(self) -> bool:
+        isatty = getattr(self.stream, "isatty", None)
+        return bool(isatty and isatty())
+
+
+# --------------------------------------------------------------------------- checkpoints
+
+
+class CheckpointError(ValueError):
+    """A checkpoint file that cannot be read; the message names the file and the line."""
+
+
+class Checkpoint:
+    """A JSON-lines file of finished points: ``{"key": ..., "result": ...}`` per line.
+
+    Each :meth:`add` appends one line and flushes and fsyncs it, so after a crash or Ctrl-C
+    the file holds every point that finished.  A crash in the middle of a write can leave
+    the last line torn: :meth:`load` ignores it (and cuts it off, so that the next line
+    appended starts clean).  Any other unreadable line is an error.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file (created on the first :meth:`add`; its folder must exist).
+    """
+
+    def __init__(self, path: str | os.PathLike):
+        self.path = Path(path)
+        self._repaired = False
+
+    def load(self) -> dict[str, object]:
+        """Every point saved so far: key → result (the last line wins for a repeated key)."""
+        self._repair()
+        if not self.path.exists():
+            return {}
+        out: dict[str, object] = {}
+        with self.path.open(encoding="utf-8") as f:
+            for number, text in enumerate(f, start=1):
+                key, result = self._parse(text, number)
+                out[key] = result
+        return out
+
+    def add(self, key: str, result: Any) -> None:
+        """Append one finished point (``result`` must be JSON-serialisable)."""
+        if not isinstance(key, str):
+            raise TypeError(f"checkpoint {self.path}: keys are strings, got {key!r}")
+        self._repair()
+        try:
+            text = json.dumps({"key": key, "result": result}, allow_nan=True)
+        except (TypeError, ValueError) as exc:
+            raise TypeError(
+                f"checkpoint {self.path}: the result of point {key!r} is not "
+                f"JSON-serialisable ({exc})"
+            ) from None
+        with self.path.open("a", encoding="utf-8") as f:
+            f.write(text + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+
+    def clear(self) -> None:
+        """Start the checkpoint afresh (empty file)."""
+        write_atomic(self.path, b"")
+        self._repaired = True
+
+    def _parse(self, text: str, number: int) -> tuple[str, object]:
+        try:
+            entry = json.loads(text)
+            return entry["key"], entry["result"]
+        except (ValueError, KeyError, TypeError):
+            raise CheckpointError(
+                f"{self.path}: line {number} is not a checkpoint entry "
+                '({"key": ..., "result": ...}); the file is corrupt or not a checkpoint'
+            ) from None
+
+    def _repair(self) -> None:
+        """Cut off a torn last line (one without its newline: its write did not finish)."""
+        if self._repaired or not self.path.exists():
+            return
+        with self.path.open("rb+") as f:
+            data = f.read()
+            if data and not data.endswith(b"\n"):
+                f.truncate(data.rfind(b"\n") + 1)
+                f.flush()
+                os.fsync(f.fileno())
+        self._repaired = True
+
+
+# --------------------------------------------------------------------------- executors
+
+
+class _LocalFuture:
+    """A call run in this process when its result is first needed (by ``as_completed``
+    or ``result()``), so that Ctrl-C between points leaves later points unstarted."""
+
+    def __init__(self, fn: Callable, args: tuple, kwargs: dict):
+        self._call = (fn, args, kwargs)
+        self._state = "pending"
+        self._value: Any = None
+
+    def run(self) -> None:
+        if self._state != "pending":
+            return
+        fn, args, kwargs = self._call
+        try:
+            self._value = fn(*args, **kwargs)
+            self._state = "finished"
+        except Exception as exc:  # KeyboardInterrupt and SystemExit propagate
+            self._value = exc
+            self._state = "error"
+
+    def result(self) -> Any:
+        if self._state == "cancelled":
+            raise RuntimeError("the call was cancelled")
+        self.run()
+        if self._state == "error":
+            raise self._value
+        return self._value
+
+    def done(self) -> bool:
+        return self._state != "pending"
+
+    def cancel(self) -> bool:
+        if self._state == "pending":
+            self._state = "cancelled"
+        return self._state == "cancelled"
+
+
+def _worker_init() -> None:
+    # Ctrl-C reaches every process of the terminal's process group: the parent handles it
+    # (cancels what is pending, keeps what is done); a worker must not die mid-point.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # N processes on N cores: one BLAS thread each, not N each (over-subscription).
+    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+        os.environ.setdefault(var, "1")
+
+
+class Executor:
+    """Where a sweep's points run: this process, worker processes, or a Dask cluster.
+
+    Parameters
+    ----------
+    workers : int
+        1 (default): run each call in this process, when its result is asked for.  More:
+        a :class:`concurrent.futures.ProcessPoolExecutor` of that many processes.
+    dask : str, optional
+        Address of a Dask distributed scheduler (``"tcp://host:8786"``); the calls go to
+        its workers through :class:`distributed.Client` (``workers`` is then ignored).
+        Needs the ``cluster`` extra: ``pip install 'seatopt[cluster]'``; the workers must
+        have seatopt installed.
+
+    Notes
+    -----
+    Worker processes are started with the ``forkserver`` method where it exists (POSIX),
+    ``spawn`` elsewhere, never plain ``fork``: forking a parent that has started OpenBLAS
+    or CasADi threads copies their locks in whatever state they were, and a child can
+    deadlock on a lock no thread of its own holds.  A fork server is a fresh, single-
+    threaded interpreter from which the workers are forked; each worker imports what its
+    first call needs (about a second, once per worker).  Workers ignore SIGINT (the parent
+    handles Ctrl-C) and default to one BLAS thread each.
+
+    Functions and arguments sent to processes or a cluster must be picklable (module-level
+    functions, not lambdas or closures), and so must their results.
+
+    ``submit`` returns a future with ``result()``, ``done()`` and ``cancel()``;
+    ``as_completed(futures)`` yields them as they finish.  Use as a context manager; on
+    exit, work not yet started is cancelled.
+    """
+
+    def __init__(self, workers: int = 1, dask: str | None = None):
+        if not (isinstance(workers, int) and workers >= 1):
+            raise ValueError(f"executor: workers must be a whole number ≥ 1, got {workers!r}")
+        self.workers = workers
+        self.dask = dask
+        self._pool = None
+        self._client = None
+        if dask is not None:
+            self._client = _dask_client(dask)
+        elif workers > 1:
+            self._pool = _process_pool(workers)
+
+    @property
+    def kind(self) -> str:
+        """``"local"``, ``"processes"`` or ``"dask"``."""
+        if self._client is not None:
+            return "dask"
+        return "processes" if self._pool is not None else "local"
+
+    def submit(self, fn: Callable, /, *args: Any, **kwargs: Any):
+        """Schedule ``fn(*args, **kwargs)``; returns a future."""
+        if self._client is not None:
+            return self._client.submit(fn, *args, pure=False, **kwargs)
+        if self._pool is not None:
+            return self._pool.submit(fn, *args, **kwargs)
+        return _LocalFuture(fn, args, kwargs)
+
+    def as_completed(self, futures: Iterable) -> Iterator:
+        """The futures, each as soon as it is done (in this process: in submission order)."""
+        futures = list(futures)
+        if self._client is not None:
+            from distributed import as_completed
+
+            return iter(as_completed(futures))
+        if self._pool is not None:
+            from concurrent.futures import as_completed
+
+            return as_completed(futures)
+        return self._local_as_completed(futures)
+
+    @staticmethod
+    def _local_as_completed(futures: list[_LocalFuture]) -> Iterator[_LocalFuture]:
+        for fut in futures:
+            fut.run()
+            if fut.done() and fut._state != "cancelled":
+                yield fut
+
+    def cancel(self, futures: Iterable) -> None:
+        """Cancel every future of ``futures`` that has not started."""
+        futures = list(futures)
+        if self._client is not None and futures:
+            self._client.cancel(futures)
+            return
+        for fut in futures:
+            fut.cancel()
+
+    def close(self) -> None:
+        """Cancel work not started, wait for running calls, release the processes/client."""
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+        if self._client is not None:
+            self._client.close()
+            self._client = None
+
+    def __enter__(self) -> Executor:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def __repr__(self) -> str:
+        where = {"local": "in this process", "processes": f"{self.workers} processes"}
+        return f"Executor({where.get(self.kind, f'dask {self.dask}')})"
+
+
+def _process_pool(workers: int):
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
+
+    methods = multiprocessing.get_all_start_methods()
+    ctx = multiprocessing.get_context("forkserver" if "forkserver" in methods else "spawn")
+    return ProcessPoolExecutor(workers, mp_context=ctx, initializer=_worker_init)
+
+
+def _dask_client(address: str):
+    try:
+        from distributed import Client
+    except ImportError:
+        raise RuntimeError(
+            "executor: --dask needs the 'distributed' package: pip install 'seatopt[cluster]'"
+        ) from None
+    try:
+        return Client(address, timeout=30)
+    except (OSError, TimeoutError) as exc:
+        raise RuntimeError(
+            f"executor: cannot reach the Dask scheduler at {address!r} ({exc})"
+        ) from None
+
+
+# --------------------------------------------------------------------------- sweeps
+
+
+@dataclass
+class SweepResult:
+    """What a sweep produced.
+
+    Attributes
+    ----------
+    done : dict
+        key → result of every point that finished (with those read from the checkpoint).
+    failed : dict
+        key → error text (exception type, message and where it was raised) of every point
+        whose function raised.
+    interrupted : bool
+        True if Ctrl-C (KeyboardInterrupt) stopped the sweep before every point was done.
+    resumed : int
+        How many points were taken from the checkpoint instead of computed.
+    """
+
+    done: dict[str, Any] = field(default_factory=dict)
+    failed: dict[str, str] = field(default_factory=dict)
+    interrupted: bool = False
+    resumed: int = 0
+
+    @property
+    def complete(self) -> bool:
+        """Every point finished (none failed, none left)."""
+        return not self.interrupted and not self.failed
+
+
+def _error_text(exc: BaseException) -> str:
+    """``Type: message (at file:line in function)``, the innermost frame where it was raised
+    (in a worker process, from the traceback text concurrent.futures sends back)."""
+    text = "".join(traceback.format_exception_only(type(exc), exc)).strip()
+    remote = getattr(exc.__cause__, "tb", None)
+    if isinstance(remote, str):
+        frames = re.findall(r'File "(.*)", line (\d+), in (\S+)', remote)
+    else:
+        frames = [(f.filename, f.lineno, f.name) for f in traceback.extract_tb(exc.__traceback__)]
+    if frames:
+        filename, lineno, name = frames[-1]
+        text += f" (at {filename}:{lineno} in {name})"
+    return text
+
+
+def _keys_for(items: list, keys: Iterable[str] | None) -> list[str]:
+    if keys is None:
+        return [str(i) for i in range(len(items))]
+    keys = list(keys)
+    if len(keys) != len(items):
+        raise ValueError(f"sweep: {len(keys)} keys for {len(items)} items")
+    bad = [k for k in keys if not isinstance(k, str)]
+    if bad:
+        raise TypeError(f"sweep: keys must be strings, got {bad[0]!r}")
+    if len(set(keys)) != len(keys):
+        seen: set[str] = set()
+        dup = next(k for k in keys if k in seen or seen.add(k))
+        raise ValueError(f"sweep: keys must be unique, {dup!r} is repeated")
+    return keys
+
+
+def sweep(
+    fn: Callable,
+    items: Iterable,
+    *,
+    keys: Iterable[str] | None = None,
+    executor: Executor | None = None,
+    checkpoint: Checkpoint | str | os.PathLike | None = None,
+    resume: bool = False,
+    label: str = "",
+) -> SweepResult:
+    """Evaluate ``fn(item)`` for every item; keep what finishes, whatever happens.
+
+    Parameters
+    ----------
+    fn : callable
+        One point's work; module-level (picklable) for processes or Dask.
+    items : iterable
+        The points' inputs.
+    keys : iterable of str, optional
+        A unique, stable name for each item (default: its index as a string).  Resuming
+        matches points by key, so keys must name the same inputs from run to run.
+    executor : Executor, optional
+        Where to run (default: in this process).
+    checkpoint : Checkpoint or path, optional
+        Save every finished point there as it finishes.  Results then go through JSON
+        (tuples come back as lists), so that a resumed sweep returns exactly what a fresh
+        one does.
+    resume : bool
+        Take the points already in the checkpoint instead of computing them.  Without it,
+        an existing checkpoint is started afresh.
+    label : str
+        Label of the progress bar.
+
+    Returns
+    -------
+    SweepResult
+        ``done`` (key → result), ``failed`` (key → error text: a failing point never stops
+        the sweep), ``interrupted`` (Ctrl-C: pending points were cancelled, finished ones
+        kept and checkpointed; the sweep returns instead of raising).
+    """
+    items = list(items)
+    keys = _keys_for(items, keys)
+    if checkpoint is not None and not isinstance(checkpoint, Checkpoint):
+        checkpoint = Checkpoint(checkpoint)
+    result = SweepResult()
+    if checkpoint is not None:
+        if resume:
+            saved = checkpoint.load()
+            result.done = {k: saved[k] for k in keys if k in saved}
+            result.resumed = len(result.done)
+        else:
+            checkpoint.clear()
+    todo = [(k, item) for k, item in zip(keys, items, strict=True) if k not in result.done]
+    own = executor is None
+    ex = Executor() if own else executor
+    try:
+        _run(fn, todo, ex, checkpoint, result, label)
+    finally:
+        if own:
+            ex.close()
+    # Report points in the items' order, whatever order they finished in.
+    result.done = {k: result.done[k] for k in keys if k in result.done}
+    return result
+
+
+def _run(fn, todo, ex: Executor, checkpoint, result: SweepResult, label: str) -> None:
+    futures: dict[Any, str] = {}
+    with Progress(len(todo), label) as bar:
+        try:
+            for key, item in todo:
+                futures[ex.submit(fn, item)] = key
+            for fut in ex.as_completed(list(futures)):
+                key = futures.pop(fut)
+                _collect(fut, key, checkpoint, result)
+                bar.update()
+        except KeyboardInterrupt:
+            result.interrupted = True
+            ex.cancel(list(futures))
+
+
+def _collect(fut, key: str, checkpoint: Checkpoint | None, result: SweepResult) -> None:
+    try:
+        value = fut.result()
+    except KeyboardInterrupt:
+        raise
+    except Exception as exc:
+        result.failed[key] = _error_text(exc)
+        return
+    if checkpoint is not None:
+        checkpoint.add(key, value)
+        value = json.loads(json.dumps(value, allow_nan=True))
+    result.done[key] = value
+
+
+# --------------------------------------------------------------------------- CLI options
+
+
+def _positive_int(text: str) -> int:
+    try:
+        n = int(text)
+    except ValueError:
+        n = 0
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be a whole number ≥ 1, got {text!r}")
+    return n
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    """Add ``--workers N``, ``--dask ADDRESS`` and ``--resume`` to a CLI verb's parser."""
+    where = parser.add_mutually_exclusive_group()
+    where.add_argument(
+        "--workers",
+        type=_positive_int,
+        default=1,
+        metavar="N",
+        help="run the points in N processes on this machine (default 1: in this process)",
+    )
+    where.add_argument(
+        "--dask",
+        metavar="ADDRESS",
+        help="send the points to a Dask distributed scheduler, e.g. tcp://host:8786",
+    )
+    parser.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue an interrupted run from the points saved in its output folder",
+    )
+
+
+def executor_from_args(args: argparse.Namespace) -> Executor:
+    """The :class:`Executor` that :func:`add_arguments`' options ask for."""
+    return Executor(workers=getattr(args, "workers", 1), dask=getattr(args, "dask", None))
