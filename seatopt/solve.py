@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from functools import partial
 from itertools import product
 
 import casadi as ca
@@ -321,7 +322,14 @@ class _Scen:
 
 
 class _NLP:
-    """The NLP of a problem over a set of scenarios (load case, secondary timing)."""
+    """The NLP of a problem over a set of scenarios (load case, secondary timing).
+
+    Design-only expressions (the objective, the plateau ordering, break and bottoming
+    strokes) are traced once in SX as functions of the scaled design s and the smoothing
+    ε; each scenario's trajectory is a mapped SX interval function (:func:`transcribe`);
+    the NLP that joins them is an MX graph, which CasADi differentiates and IPOPT solves
+    without expanding it, so building it costs milliseconds.
+    """
 
     def __init__(
         self,
@@ -333,13 +341,15 @@ class _NLP:
     ):
         self.problem, self.free, self.scens = problem, free, scens
         n = len(free)
-        s = ca.SX.sym("s", n)
-        eps = ca.SX.sym("eps")
-        values = _values(problem, free, s)
+        s_sx, eps_sx = ca.SX.sym("s", n), ca.SX.sym("eps")
+        s, eps = ca.MX.sym("s", n), ca.MX.sym("eps")
+        theta = (ca.vertcat(s_sx, eps_sx), ca.vertcat(s, eps))
+        values = _values(problem, free, s_sx)
+        design = _design_terms(problem, values, s_sx, eps_sx)(s, eps)
         w, lbw, ubw = [s], [np.zeros(n)], [np.ones(n)]
         peak_scale = 10.0 * problem.g
         if problem.objective == "peak_g":
-            p_var = ca.SX.sym("P")
+            p_var = ca.MX.sym("P")
             w.append(p_var)
             lbw.append([0.0])
             ubw.append([1e3])
@@ -349,7 +359,7 @@ class _NLP:
         for sc in scens:
             case = problem.load_cases[sc.case]
             axis = problem.axis(case.axis)
-            seat = axis.seat(values[axis.name], problem.mass, eps)
+            seat = axis.seat(values[axis.name], problem.mass, eps_sx)
             pulse = _scenario_pulse(case, sc.start)
             scen = Scenario(
                 pulse,
@@ -359,89 +369,42 @@ class _NLP:
                 axis.stroke_limit,
                 max(pulse.delta_v, abs(case.v0), 1.0),
                 problem.g,
+                memory=_needs_memory(pulse),
                 v0=case.v0,
                 knots=sc.knots,
             )
-            tr = transcribe(seat, scen, problem.method)
+            tr = transcribe(seat, scen, problem.method, theta)
             self.trajs.append(tr)
             w.append(tr.w)
             lbw.append(tr.lbw)
             ubw.append(tr.ubw)
-            self._add(g, lbg, ubg, tr.defects, 0.0, 0.0, None)
-            self._add(
-                g,
-                lbg,
-                ubg,
-                tr.stroke / axis.stroke_limit,
-                -np.inf,
-                1.0 - backoff.get(("stroke", case.axis), 0.0),
-                ("stroke", case.axis),
-            )
+            add = partial(self._add, g, lbg, ubg)
+            add(tr.defects, 0.0, 0.0, None)
+            cut = backoff.get(("stroke", case.axis), 0.0)
+            add(tr.stroke / axis.stroke_limit, -np.inf, 1.0 - cut, ("stroke", case.axis))
             if problem.objective == "peak_g":
-                self._add(
-                    g, lbg, ubg, tr.decel / peak_scale - p_var, -np.inf, 0.0, ("peak", case.axis)
-                )
+                add(tr.decel / peak_scale - p_var, -np.inf, 0.0, ("peak", case.axis))
             if axis.peak_limit is not None:
-                self._add(
-                    g,
-                    lbg,
-                    ubg,
-                    tr.decel / axis.peak_limit,
-                    -np.inf,
-                    1.0 - backoff.get(("peak limit", case.axis), 0.0),
-                    ("peak limit", case.axis),
-                )
-            if is_symbolic(seat.break_stroke) or math.isfinite(seat.break_stroke):
-                self._add(
-                    g,
-                    lbg,
-                    ubg,
-                    (tr.stroke - seat.break_stroke) / axis.stroke_limit,
-                    -np.inf,
-                    0.0,
-                    ("no break", case.axis),
-                )
+                cut = backoff.get(("peak limit", case.axis), 0.0)
+                add(tr.decel / axis.peak_limit, -np.inf, 1.0 - cut, ("peak limit", case.axis))
+            if ("break", axis.name) in design:
+                gap = (tr.stroke - design[("break", axis.name)]) / axis.stroke_limit
+                add(gap, -np.inf, 0.0, ("no break", case.axis))
             if axis.law == "crushable":  # the absorber must not bottom on the floor
-                self._add(
-                    g,
-                    lbg,
-                    ubg,
-                    (tr.stroke - seat.bottoming_stroke) / axis.stroke_limit,
-                    -np.inf,
-                    -backoff.get(("no bottoming", case.axis), 0.0),
-                    ("no bottoming", case.axis),
-                )
+                gap = (tr.stroke - design[("bottoming", axis.name)]) / axis.stroke_limit
+                cut = backoff.get(("no bottoming", case.axis), 0.0)
+                add(gap, -np.inf, -cut, ("no bottoming", case.axis))
         for axis in problem.axes:
-            v = values[axis.name]
-            if axis.law == "elastic-plastic" and "plateau" in v:
-                self._add(
-                    g,
-                    lbg,
-                    ubg,
-                    (v["plateau"] - v["strength"]) / (problem.mass * peak_scale),
-                    -np.inf,
-                    0.0,
-                    ("plateau ≤ strength", axis.name),
-                )
-        if problem.objective == "peak_g":
-            f = p_var
-        else:
-            f = sum(_axis_mass(problem, a, values[a.name]) for a in problem.axes)
+            if ("plateau gap", axis.name) in design:
+                gap = design[("plateau gap", axis.name)] / (problem.mass * peak_scale)
+                self._add(g, lbg, ubg, gap, -np.inf, 0.0, ("plateau ≤ strength", axis.name))
+        f = p_var if problem.objective == "peak_g" else design[("mass", "")]
         self.w = ca.vertcat(*w)
         self.lbw, self.ubw = np.concatenate(lbw), np.concatenate(ubw)
         self.lbg, self.ubg = np.concatenate(lbg), np.concatenate(ubg)
-        opts = {
-            "ipopt.print_level": 0,
-            "ipopt.sb": "yes",  # no banner
-            "print_time": 0,
-            "ipopt.tol": 1e-8,
-            "ipopt.mu_strategy": "adaptive",
-            "ipopt.max_iter": 1500,
-            **(options or {}),
-        }
-        self.solver = ca.nlpsol(
-            "sizing", "ipopt", {"x": self.w, "f": f, "g": ca.vertcat(*g), "p": eps}, opts
-        )
+        self._nlp = {"x": self.w, "f": f, "g": ca.vertcat(*g), "p": eps}
+        self._options = options or {}
+        self._solvers: dict[str, ca.Function] = {}
         self.n_free = n
         self.peak_scale = peak_scale
         self._outputs = ca.Function(
@@ -462,6 +425,24 @@ class _NLP:
         ubg.append(np.full(n, hi))
         if tag is not None:
             self.groups.append((tag, start, start + n))
+
+    def _solver(self, kind: str) -> ca.Function:
+        """IPOPT, built on first use: ``warm`` starts with a small barrier parameter at the
+        given point (the start is an exact trajectory of a good design: a large barrier
+        would first push it far into the interior and cost hundreds of iterations);
+        ``cold`` is IPOPT's default adaptive barrier, the fallback."""
+        if kind not in self._solvers:
+            opts = {
+                "ipopt.print_level": 0,
+                "ipopt.sb": "yes",  # no banner
+                "print_time": 0,
+                "ipopt.tol": 1e-8,
+                "ipopt.max_iter": 1500,
+                **(_WARM if kind == "warm" else {"ipopt.mu_strategy": "adaptive"}),
+                **self._options,
+            }
+            self._solvers[kind] = ca.nlpsol("sizing", "ipopt", self._nlp, opts)
+        return self._solvers[kind]
 
     def guess(self, s0: np.ndarray) -> np.ndarray:
         """Initial point: design s0 and trajectories from its exact simulation."""
@@ -492,16 +473,23 @@ class _NLP:
             parts.append(t.guess(tr.t, tr.x))
         return np.concatenate(parts)
 
-    def solve(self, w0: np.ndarray, widths=(0.05, 0.005)) -> tuple[np.ndarray, dict]:
-        """Solve from w0 with kink smoothing narrowed in steps (continuation)."""
-        w, stats = w0, {}
-        for eps in widths:
-            sol = self.solver(x0=w, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg, p=eps)
-            w = np.array(sol["x"]).ravel()
-            stats = dict(self.solver.stats())
-            stats["lam_g"] = np.array(sol["lam_g"]).ravel()
-            stats["f"] = float(sol["f"])
+    def solve(self, w0: np.ndarray, fallback: bool = True) -> tuple[np.ndarray, dict]:
+        """Solve from w0: narrow smoothing straight away from the warm start; if IPOPT does
+        not converge (and ``fallback``), wide then narrow smoothing (continuation) with the
+        default barrier."""
+        w, stats = self._run("warm", w0, self.eps_final)
+        if fallback and stats["return_status"] not in _CONVERGED:
+            w, _ = self._run("cold", w0, 0.05)
+            w, stats = self._run("cold", w, self.eps_final)
         return w, stats
+
+    def _run(self, kind: str, w0: np.ndarray, eps: float) -> tuple[np.ndarray, dict]:
+        solver = self._solver(kind)
+        sol = solver(x0=w0, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg, p=eps)
+        stats = dict(solver.stats())
+        stats["lam_g"] = np.array(sol["lam_g"]).ravel()
+        stats["f"] = float(sol["f"])
+        return np.array(sol["x"]).ravel(), stats
 
     def figures(self, w: np.ndarray) -> tuple[float, float]:
         """The NLP's own largest stroke (m) and peak (m/s²) over all scenarios."""
@@ -509,29 +497,64 @@ class _NLP:
         return float(ca.mmax(stroke)), float(ca.mmax(decel))
 
 
+_CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+_WARM = {
+    "ipopt.mu_strategy": "monotone",
+    "ipopt.mu_init": 1e-4,
+    "ipopt.warm_start_init_point": "yes",
+    "ipopt.warm_start_bound_push": 1e-6,
+    "ipopt.warm_start_mult_bound_push": 1e-6,
+}
+
+
+def _needs_memory(pulse: pulses.Pulse) -> bool:
+    """A sequence of decelerations reloads a seat that has yielded: the NLP must carry its
+    largest distortion so far (its permanent set)."""
+    return isinstance(pulse, pulses.Sequence)
+
+
+def _design_terms(problem: Sizing, values: dict, s_sx, eps_sx) -> dict:
+    """The design-only expressions, keyed (name, axis), as one SX function of (s, ε)."""
+    terms: dict[tuple[str, str], object] = {}
+    for axis in problem.axes:
+        v = values[axis.name]
+        seat = axis.seat(v, problem.mass, eps_sx)
+        if axis.law == "elastic-plastic" and "plateau" in v:
+            terms[("plateau gap", axis.name)] = v["plateau"] - v["strength"]
+        if is_symbolic(seat.break_stroke) or math.isfinite(seat.break_stroke):
+            terms[("break", axis.name)] = seat.break_stroke
+        if axis.law == "crushable":
+            terms[("bottoming", axis.name)] = seat.bottoming_stroke
+    if problem.objective == "mass":
+        terms[("mass", "")] = sum(_axis_mass(problem, a, values[a.name]) for a in problem.axes)
+    keys = list(terms)
+    fn = ca.Function("design", [s_sx, eps_sx], [ca.vertcat(*[terms[k] for k in keys])])
+
+    def call(s, eps) -> dict:
+        out = fn(s, eps)
+        return {k: out[i] for i, k in enumerate(keys)}
+
+    return call
+
+
 # --------------------------------------------------------------------------- the driver
 
 
 def _screen(problem: Sizing, free: list[_Free], sweep: int):
-    """Exact screening of a coarse grid of designs: (violation, objective, s) sorted."""
+    """Exact screening of a coarse grid of designs: (violation, objective, s, exact),
+    feasible designs first by objective, then the others by violation."""
     n = len(free)
     levels = [0.1, 0.5, 0.9] if n <= 3 else [0.25, 0.75]
-    rows = []
-    for s in product(levels, repeat=n):
-        s = np.array(s)
-        values = _values(problem, free, s)
-        try:
-            exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
-        except ValueError:
-            continue  # an inconsistent corner of the box (e.g. break inside the elastic range)
-        rows.append(
-            (_violation(problem, exact), _objective_value(problem, values, exact), s, exact)
-        )
+    rows = [_exact_row(problem, free, np.array(s), sweep) for s in product(levels, repeat=n)]
+    rows = [r for r in rows if r is not None]
     rows.sort(key=lambda r: (r[0] > 1e-9, r[0] if r[0] > 1e-9 else r[1]))
     return rows
 
 
 _FORCES = ("strength", "crush_force", "preload")
+# At their upper bounds these give the stiffest, fullest, least breakable seat: the one
+# closest to the constant-force ideal once its force is sized to the stroke.
+_ROOMIEST = ("natural_frequency", "break_stroke", "plateau", "stroke")
 
 
 def _stroke_edge_start(problem: Sizing, free: list[_Free], sweep: int):
@@ -546,9 +569,7 @@ def _stroke_edge_start(problem: Sizing, free: list[_Free], sweep: int):
     if len(force) != 1:
         return None
     i_f = force[0]
-    s = np.array(
-        [1.0 if f.name in ("natural_frequency", "break_stroke", "plateau") else 0.5 for f in free]
-    )
+    s = np.array([1.0 if f.name in _ROOMIEST else 0.5 for f in free])
 
     def fits(level: float):
         s[i_f] = level
@@ -557,24 +578,12 @@ def _stroke_edge_start(problem: Sizing, free: list[_Free], sweep: int):
             exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
         except ValueError:
             return None
-        margin = max(
-            e.stroke / problem.axis(c.axis).stroke_limit
-            for c, e in zip(problem.load_cases, exact, strict=True)
-        )
-        return margin, exact
+        return _stroke_margin(problem, values, exact), exact
 
-    lo, hi = 0.0, 1.0
-    top = fits(hi)
+    top = fits(1.0)
     if top is None or top[0] > 1.0:
         return None  # even the strongest seat overruns its stroke: the grid decides
-    best = (hi, top[1])
-    for _ in range(10):
-        mid = 0.5 * (lo + hi)
-        got = fits(mid)
-        if got is not None and got[0] <= 0.99:
-            hi, best = mid, (mid, got[1])
-        else:
-            lo = mid
+    best = _regula_falsi(fits, (1.0, top), target=0.99)
     s[i_f] = best[0]
     values = _values(problem, free, s)
     return (
@@ -583,6 +592,43 @@ def _stroke_edge_start(problem: Sizing, free: list[_Free], sweep: int):
         s.copy(),
         best[1],
     )
+
+
+def _stroke_margin(problem: Sizing, values: dict, exact: list[_Exact]) -> float:
+    """The largest stroke as a fraction of the space available or, if smaller, of the
+    stroke at which the seat breaks or the absorber bottoms (≥ 1: it does not fit)."""
+    margin = 0.0
+    for case, e in zip(problem.load_cases, exact, strict=True):
+        axis = problem.axis(case.axis)
+        seat = axis.seat(values[axis.name], problem.mass, 1e-4)
+        x_end = min(axis.stroke_limit, seat.break_stroke, seat.bottoming_stroke)
+        margin = max(margin, e.stroke / x_end, 1.0 if (e.broke or e.bottomed) else 0.0)
+    return margin
+
+
+def _regula_falsi(fits, top, target: float, iterations: int = 8):
+    """The least level whose stroke margin (decreasing in the level) is at most ``target``,
+    to 0.5 % of the margin: regula falsi with the Illinois modification, keeping the
+    bracket [lo, hi] with margin(lo) > target ≥ margin(hi).  Returns (level, exact)."""
+    hi, (m_hi, e_hi) = top[0], top[1]
+    bottom = fits(0.0)
+    if bottom is not None and bottom[0] <= target:
+        return 0.0, bottom[1]
+    lo, m_lo = 0.0, (None if bottom is None else bottom[0])
+    f_hi, f_lo = m_hi - target, None if m_lo is None else m_lo - target
+    best = (hi, e_hi)
+    for _ in range(iterations):
+        if -f_hi < 5e-3 * target:
+            break
+        mid = 0.5 * (lo + hi) if f_lo is None else hi - f_hi * (hi - lo) / (f_hi - f_lo)
+        mid = min(max(mid, lo + 0.02 * (hi - lo)), hi - 0.02 * (hi - lo))
+        got = fits(mid)
+        if got is not None and got[0] <= target:
+            hi, f_hi, best = mid, got[0] - target, (mid, got[1])
+            f_lo = None if f_lo is None else 0.5 * f_lo  # Illinois: the stale end halves
+        else:
+            lo, f_lo = mid, None if got is None else got[0] - target
+    return best
 
 
 def _scenarios(problem: Sizing, exact: list[_Exact], extra=()) -> list[_Scen]:
@@ -603,7 +649,12 @@ def _scenarios(problem: Sizing, exact: list[_Exact], extra=()) -> list[_Scen]:
 
 
 def solve(
-    problem: Sizing, starts: int = 3, sweep: int = 21, max_rounds: int = 6, verbose: bool = False
+    problem: Sizing,
+    starts: int = 3,
+    sweep: int = 21,
+    max_rounds: int = 6,
+    verbose: bool = False,
+    start: dict | None = None,
 ) -> SizingResult:
     """Size the seat: multi-start NLP, worst-timing exchange, exact verification.
 
@@ -611,35 +662,79 @@ def solve(
     ----------
     problem : Sizing
     starts : int
-        How many of the screened designs start the NLP.
+        How many starts the NLP gets: the first (``start``, else the stroke-edge design,
+        else the best screened one) is solved to the end; each further one, from the best
+        feasible screened designs that are not near a start already tried, is probed with
+        a short IPOPT run and pursued only if its exact objective beats the incumbent.
     sweep : int
         Timings of the secondary pulse in the exact worst-case sweep.
     max_rounds : int
         Exchange and back-off rounds per start.
+    start : dict, optional
+        A design {axis: {parameter: SI value}} (e.g. a neighbour's ``result.design``) to
+        start from; parameters that are not free are ignored, missing ones take the middle
+        of their bounds.
     """
     t_start = time.perf_counter()
     free = _free_variables(problem)
-    screened = _screen(problem, free, max(5, sweep // 4))
-    if not screened:
-        return _failed(problem, "no design in the box could be simulated", t_start)
-    edge = _stroke_edge_start(problem, free, max(5, sweep // 4))
-    if edge is not None:
-        screened.insert(0, edge)
-    candidates = []
-    for k, (_, _, s0, exact0) in enumerate(screened[:starts]):
-        # The first start is the best-informed one; the others explore other basins and
-        # get fewer IPOPT iterations: one that needs more is not converging to anything good.
-        options = {} if k == 0 else {"ipopt.max_iter": _EXPLORE_ITERATIONS}
-        cand = _from_start(problem, free, s0, exact0, sweep, max_rounds, verbose, options)
-        if cand is not None:
-            candidates.append(cand)
-    if not candidates:
+    sweep_start = max(5, sweep // 4)
+    first = None
+    if start is not None:
+        first = _exact_row(problem, free, _scaled(free, start), sweep_start)
+    if first is None:
+        first = _stroke_edge_start(problem, free, sweep_start)
+    screened = _screen(problem, free, sweep_start) if (starts > 1 or first is None) else []
+    if first is None:
+        if not screened:
+            return _failed(problem, "no design in the box could be simulated", t_start)
+        first = screened.pop(0)
+    best = _from_start(problem, free, first[2], first[3], sweep, max_rounds, verbose)
+    tried = [first[2]] + ([] if best is None else [best["s"]])
+    probes = 0
+    for violation, _, s0, exact0 in screened:
+        if probes >= starts - 1 or violation > 1e-9:
+            break  # an infeasible coarse design is no start worth a probe
+        if min(np.max(np.abs(s0 - t)) for t in tried) < _NEAR:
+            continue  # the same basin as a start already tried
+        probes += 1
+        probe = _from_start(problem, free, s0, exact0, sweep, 1, verbose, _PROBE)
+        tried.append(s0)
+        if probe is None:
+            continue
+        tried.append(probe["s"])
+        if best is None or (
+            probe["violation"] < 1e-3 and probe["objective"] < best["objective"] * (1 - 1e-4)
+        ):
+            again = (problem, free, probe["s"], probe["exact"], sweep, max_rounds, verbose)
+            cand = _from_start(*again)
+            if cand is not None and (best is None or _better(cand, best)):
+                best = cand
+    if best is None:
         return _failed(problem, "IPOPT failed from every start", t_start)
-    candidates.sort(key=lambda c: (not c["verified"], c["violation"] > 1e-9, c["objective"]))
-    return _result(problem, free, candidates[0], t_start, screened)
+    return _result(problem, free, best, t_start, 1 + probes)
 
 
-_EXPLORE_ITERATIONS = 250
+_NEAR = 0.1  # scaled distance below which two starts are taken to lie in one basin
+_PROBE = {"ipopt.max_iter": 120}  # a probe that needs more is not converging to anything good
+
+
+def _scaled(free: list[_Free], design: dict) -> np.ndarray:
+    """The scaled design vector of a design dict (SI values), clipped to the box."""
+    s = []
+    for f in free:
+        value = design.get(f.axis, {}).get(f.name)
+        s.append(0.5 if value is None else (float(value) - f.var.lo) / (f.var.hi - f.var.lo))
+    return np.clip(np.array(s), 0.0, 1.0)
+
+
+def _exact_row(problem: Sizing, free: list[_Free], s: np.ndarray, sweep: int):
+    """(violation, objective, s, exact) of one design, or None if it cannot be simulated."""
+    values = _values(problem, free, s)
+    try:
+        exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
+    except ValueError:
+        return None  # an inconsistent corner of the box (e.g. break inside the elastic range)
+    return (_violation(problem, exact), _objective_value(problem, values, exact), s, exact)
 
 
 def _from_start(problem, free, s0, exact0, sweep, max_rounds, verbose, options=None):
@@ -647,12 +742,10 @@ def _from_start(problem, free, s0, exact0, sweep, max_rounds, verbose, options=N
     backoff: dict = {}
     extra: list = []
     scens = _scenarios(problem, exact0)
-    w0 = None
     best = None
     for _ in range(max_rounds):
         nlp = _NLP(problem, free, scens, backoff, options)
-        w0 = nlp.guess(s0) if w0 is None else _rebase(nlp, w0, s0)
-        w, stats = nlp.solve(w0)
+        w, stats = nlp.solve(nlp.guess(s0), fallback=options is None)
         s = np.clip(w[: len(free)], 0.0, 1.0)
         values = _values(problem, free, s)
         exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
@@ -685,17 +778,13 @@ def _from_start(problem, free, s0, exact0, sweep, max_rounds, verbose, options=N
         if not (changed or short):
             break
         scens = _scenarios(problem, exact, extra)
-        s0, w0 = s, None
+        s0 = s
     return best
 
 
 def _horizon_short(scens: list[_Scen], exact: list[_Exact]) -> bool:
     """Whether the exact largest stroke comes after (or near) the end of a transcription."""
     return any(exact[sc.case].t_stroke > 0.9 * sc.t_end for sc in scens)
-
-
-def _rebase(nlp, w0, s0):
-    return nlp.guess(s0)
 
 
 def _better(a, b) -> bool:
@@ -773,7 +862,7 @@ def _failed(problem: Sizing, why: str, t_start: float) -> SizingResult:
     )
 
 
-def _result(problem: Sizing, free, cand, t_start: float, screened) -> SizingResult:
+def _result(problem: Sizing, free, cand, t_start: float, starts: int) -> SizingResult:
     exact, values = cand["exact"], cand["values"]
     status = "optimal" if cand["verified"] else "unverified"
     if cand["violation"] > 1e-9 and cand["stats"]["return_status"] in (
@@ -817,7 +906,7 @@ def _result(problem: Sizing, free, cand, t_start: float, screened) -> SizingResu
         },
         active=_active(problem, cand),
         violation=cand["violation"],
-        starts=len(screened),
+        starts=starts,
         solve_time_s=time.perf_counter() - t_start,
     )
 

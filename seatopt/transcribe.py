@@ -19,7 +19,6 @@ distortions by ``x_scale`` (the stroke limit), rates by ``v_scale`` (the pulse's
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -75,32 +74,55 @@ class Scenario:
 
 @dataclass
 class TrajectoryNLP:
-    """The transcribed trajectory: variables, bounds, defects and constrained outputs."""
+    """The transcribed trajectory: MX variables, bounds, defects and constrained outputs."""
 
-    w: ca.SX
+    w: ca.MX
     lbw: np.ndarray
     ubw: np.ndarray
-    defects: ca.SX
-    decel: ca.SX  # occupant deceleration F/m (m/s²) at every evaluation point
-    stroke: ca.SX  # distortion x (m) at every evaluation point
+    defects: ca.MX
+    decel: ca.MX  # occupant deceleration F/m (m/s²) at every evaluation point
+    stroke: ca.MX  # distortion x (m) at every evaluation point
     times: np.ndarray  # the evaluation points' times
     nodes: np.ndarray  # mesh node times
-    node_x: ca.SX  # distortion at the nodes (m), for warm starts and plots
+    node_x: ca.MX  # distortion at the nodes (m), for warm starts and plots
     guess: Callable[[np.ndarray, np.ndarray], np.ndarray]  # (t, x) samples -> w0
 
 
 def mesh(pulse: Pulse, t_end: float, intervals: int, knots=()) -> np.ndarray:
-    """Mesh node times on [0, t_end], spacing ≤ t_end/N, with every pulse corner and every
-    extra knot a node.  The solver passes the kink times of the exact simulation of the
-    current design (contact, yield, crush, bottoming) as knots, so that no collocation
-    polynomial straddles a kink of the force law."""
-    inside = [c for c in (*pulse.corners(), *knots) if 0.0 < c < t_end]
-    knots = sorted({0.0, t_end, *inside})
-    knots = [k for i, k in enumerate(knots) if i == 0 or k - knots[i - 1] > 1e-6 * t_end]
-    h = t_end / intervals
+    """Exactly ``intervals`` mesh intervals on [0, t_end], with every pulse corner and every
+    extra knot a node.
+
+    The solver passes the kink times of the exact simulation of the current design
+    (contact, yield, crush, bottoming) as knots, so that no collocation polynomial
+    straddles a kink of the force law.  The count is fixed so that the NLP's structure
+    does not depend on the design: the K segments between knots get one interval each and
+    the rest by largest remainder in proportion to their length, so every interval is
+    shorter than t_end/(N − K).  Knots closer than a thousandth of t_end/N to a kept one are
+    merged; extra knots beyond N/2 are dropped (pulse corners first kept).
+    """
+    tol = 1e-3 * t_end / intervals
+    corners = [c for c in pulse.corners() if 0.0 < c < t_end]
+    extra = [k for k in knots if 0.0 < k < t_end]
+    kept: list[float] = [0.0, t_end]
+    for k in [*sorted(corners), *sorted(extra)]:
+        if len(kept) - 1 >= intervals // 2:
+            if k in corners:
+                raise ValueError(
+                    f"the pulse has {len(corners)} corners before t_end: give the "
+                    f"transcription more than {intervals} intervals"
+                )
+            break
+        if min(abs(k - q) for q in kept) > tol:
+            kept.append(k)
+    kept.sort()
+    lengths = np.diff(kept)
+    spare = intervals - lengths.size
+    share = lengths / t_end * spare
+    counts = 1 + np.floor(share).astype(int)
+    order = np.argsort(-(share - np.floor(share)))
+    counts[order[: intervals - int(counts.sum())]] += 1
     nodes = [0.0]
-    for lo, hi in zip(knots[:-1], knots[1:], strict=True):
-        n = max(1, math.ceil((hi - lo) / h - 1e-9))
+    for lo, hi, n in zip(kept[:-1], kept[1:], counts, strict=True):
         nodes += list(np.linspace(lo, hi, n + 1)[1:])
     return np.array(nodes)
 
@@ -137,35 +159,36 @@ def _initial_state(seat: ForceLaw, sc: Scenario) -> list:
     return z
 
 
-def _compiled(rhs, nz: int):
-    """The right-hand side as one CasADi Function of (a, z, θ), θ every free symbol of the
-    seat: building the NLP then calls it instead of re-tracing the force law in Python."""
-    a, z = ca.SX.sym("a"), ca.SX.sym("z", nz)
-    dz, acc = rhs(a, z)
-    theta = ca.symvar(ca.vertcat(dz, acc))
-    theta = [s for s in theta if not (ca.depends_on(s, z) or ca.depends_on(s, a))]
-    th = ca.vertcat(*theta) if theta else ca.SX(0, 1)
-    f = ca.Function("seat_rhs", [a, z, th], [dz, acc])
-
-    def call(a_val, z_val):
-        return f(a_val, z_val, th)
-
-    return call
+def _theta(theta):
+    """The seat's free symbols as (SX inputs, MX arguments); empty for a numeric seat."""
+    if theta is None:
+        return ca.SX(0, 1), ca.MX(0, 1)
+    return theta
 
 
-def transcribe(seat: ForceLaw, sc: Scenario, method=None) -> TrajectoryNLP:
-    """Transcribe the trajectory of ``seat`` (parameters may be CasADi SX) in ``sc``."""
+def transcribe(seat: ForceLaw, sc: Scenario, method=None, theta=None) -> TrajectoryNLP:
+    """Transcribe the trajectory of ``seat`` in ``sc``.
+
+    The seat's parameters may be CasADi SX expressions of the symbols ``theta[0]`` (an SX
+    column); ``theta[1]`` is the MX column the NLP passes in their place.  One mesh
+    interval is traced once into an SX :class:`casadi.Function` and mapped over all
+    intervals, so that the NLP graph (MX) stays small and builds in milliseconds whatever
+    the number of intervals; the pulse enters as its numeric value at every evaluation
+    point.
+    """
     method = Collocation() if method is None else method
     nodes = mesh(sc.pulse, sc.t_end, method.intervals, sc.knots)
     nz = 3 if seat.hysteretic and sc.memory else 2
-    rhs = _compiled(_dynamics(seat, sc), nz)
-    z0 = _initial_state(seat, sc)
+    th_sx, th_mx = _theta(theta)
+    rhs = _dynamics(seat, sc)
+    z0 = ca.Function("z0", [th_sx], [ca.vertcat(*_initial_state(seat, sc))])(th_mx)
     if isinstance(method, Collocation):
-        return _collocation(rhs, nz, z0, nodes, sc, method.degree)
-    return _shooting(rhs, nz, z0, nodes, sc, method.substeps)
+        return _collocation(rhs, nz, z0, nodes, sc, method.degree, th_sx, th_mx)
+    return _shooting(rhs, nz, z0, nodes, sc, method.substeps, th_sx, th_mx)
 
 
-def _collocation(rhs, nz, z0, nodes, sc: Scenario, degree: int) -> TrajectoryNLP:
+def _radau(degree: int) -> tuple[np.ndarray, np.ndarray]:
+    """Radau points τ (with 0 prepended) and the derivative matrix C[j, r] = ℓ_j'(τ_r)."""
     tau = np.append(0.0, ca.collocation_points(degree, "radau"))
     c_mat = np.zeros((degree + 1, degree + 1))
     for j in range(degree + 1):
@@ -176,80 +199,96 @@ def _collocation(rhs, nz, z0, nodes, sc: Scenario, degree: int) -> TrajectoryNLP
         deriv = np.polyder(basis)
         for r in range(degree + 1):
             c_mat[j, r] = deriv(tau[r])
-    w, defects, decel, stroke, times, node_x = [], [], [], [], [], []
-    z_start = ca.DM(z0)
-    node_x.append(z_start[0] * sc.x_scale)
-    for i in range(len(nodes) - 1):
-        h = nodes[i + 1] - nodes[i]
-        zc = [ca.SX.sym(f"z_{i}_{j}", nz) for j in range(degree)]
-        w += zc
-        pts = [z_start] + zc
-        for j in range(1, degree + 1):
-            t = nodes[i] + tau[j] * h
-            dz, acc = rhs(float(sc.pulse(t)), pts[j])
-            slope = sum(c_mat[r, j] * pts[r] for r in range(degree + 1))
-            defects.append(h * dz - slope)
-            decel.append(acc)
-            stroke.append(pts[j][0] * sc.x_scale)
-            times.append(t)
-        z_start = zc[-1]  # Radau: the last collocation point is the interval's end
-        node_x.append(z_start[0] * sc.x_scale)
+    return tau, c_mat
+
+
+def _collocation(rhs, nz, z0, nodes, sc: Scenario, degree, th_sx, th_mx) -> TrajectoryNLP:
+    tau, c_mat = _radau(degree)
+    zs, zc = ca.SX.sym("zs", nz), ca.SX.sym("zc", nz, degree)
+    h, a = ca.SX.sym("h"), ca.SX.sym("a", degree)
+    pts = [zs] + [zc[:, j] for j in range(degree)]
+    defects, decel, stroke = [], [], []
+    for j in range(1, degree + 1):
+        dz, acc = rhs(a[j - 1], pts[j])
+        slope = sum(c_mat[r, j] * pts[r] for r in range(degree + 1))
+        defects.append(h * dz - slope)
+        decel.append(acc)
+        stroke.append(pts[j][0] * sc.x_scale)
+    step = ca.Function(
+        "radau_interval",
+        [zs, ca.vec(zc), h, a, th_sx],
+        [ca.vertcat(*defects), ca.vertcat(*decel), ca.vertcat(*stroke)],
+    )
+    n = nodes.size - 1
+    hs = np.diff(nodes)
+    times = nodes[:-1][None, :] + tau[1:, None] * hs[None, :]  # (degree, n)
+    acc = np.asarray(sc.pulse(times.ravel(order="F")), dtype=float).reshape(times.shape, order="F")
+    w = ca.MX.sym("z", nz * degree, n)
+    starts = ca.horzcat(z0, w[nz * (degree - 1) :, : n - 1])
+    d, dec, x = step.map(n)(starts, w, ca.DM(hs).T, ca.DM(acc), ca.repmat(th_mx, 1, n))
+    node_x = ca.vertcat(z0[0], w[nz * (degree - 1), :].T) * sc.x_scale
+    t_eval = times.ravel(order="F")
 
     def guess(t_s: np.ndarray, x_s: np.ndarray) -> np.ndarray:
-        return _guess_from_samples(t_s, x_s, np.array(times), nz, sc)
+        return _guess_from_samples(t_s, x_s, t_eval, nz, sc)
 
-    return _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, nz)
+    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess)
 
 
-def _shooting(rhs, nz, z0, nodes, sc: Scenario, substeps: int) -> TrajectoryNLP:
-    w, defects, decel, stroke, times, node_x = [], [], [], [], [], []
-    z = ca.DM(z0)
-    node_x.append(z[0] * sc.x_scale)
-    for i in range(len(nodes) - 1):
-        h = (nodes[i + 1] - nodes[i]) / substeps
-        zi = z
-        for s in range(substeps):
-            t = nodes[i] + s * h
-            k1, acc = rhs(float(sc.pulse(t)), zi)
-            a_mid = float(sc.pulse(t + 0.5 * h))
-            k2, _ = rhs(a_mid, zi + 0.5 * h * k1)
-            k3, _ = rhs(a_mid, zi + 0.5 * h * k2)
-            k4, _ = rhs(float(sc.pulse(t + h)), zi + h * k3)
-            if s > 0:
-                decel.append(acc)
-                stroke.append(zi[0] * sc.x_scale)
-                times.append(t)
-            zi = zi + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-        z = ca.SX.sym(f"z_{i + 1}", nz)
-        w.append(z)
-        defects.append(zi - z)
-        _, acc = rhs(float(sc.pulse(nodes[i + 1])), z)
-        decel.append(acc)
-        stroke.append(z[0] * sc.x_scale)
-        times.append(nodes[i + 1])
-        node_x.append(z[0] * sc.x_scale)
+def _shooting(rhs, nz, z0, nodes, sc: Scenario, substeps, th_sx, th_mx) -> TrajectoryNLP:
+    zs, ze = ca.SX.sym("zs", nz), ca.SX.sym("ze", nz)
+    h, a = ca.SX.sym("h"), ca.SX.sym("a", 2 * substeps + 1)
+    hh = h / substeps
+    zi, decel, stroke = zs, [], []
+    for s in range(substeps):
+        a0, am, a1 = a[2 * s], a[2 * s + 1], a[2 * s + 2]
+        k1, acc = rhs(a0, zi)
+        k2, _ = rhs(am, zi + 0.5 * hh * k1)
+        k3, _ = rhs(am, zi + 0.5 * hh * k2)
+        k4, _ = rhs(a1, zi + hh * k3)
+        if s > 0:
+            decel.append(acc)
+            stroke.append(zi[0] * sc.x_scale)
+        zi = zi + hh / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    _, acc_end = rhs(a[-1], ze)
+    decel.append(acc_end)
+    stroke.append(ze[0] * sc.x_scale)
+    step = ca.Function(
+        "rk4_interval",
+        [zs, ze, h, a, th_sx],
+        [zi - ze, ca.vertcat(*decel), ca.vertcat(*stroke)],
+    )
+    n = nodes.size - 1
+    hs = np.diff(nodes)
+    frac = np.arange(2 * substeps + 1) / (2 * substeps)
+    t_pulse = nodes[:-1][None, :] + frac[:, None] * hs[None, :]
+    acc = np.asarray(sc.pulse(t_pulse.ravel(order="F")), dtype=float)
+    acc = acc.reshape(t_pulse.shape, order="F")
+    w = ca.MX.sym("z", nz, n)
+    starts = ca.horzcat(z0, w[:, : n - 1])
+    d, dec, x = step.map(n)(starts, w, ca.DM(hs).T, ca.DM(acc), ca.repmat(th_mx, 1, n))
+    t_out = nodes[:-1][None, :] + (np.arange(1, substeps + 1) / substeps)[:, None] * hs[None, :]
+    t_eval = t_out.ravel(order="F")
+    node_x = ca.vertcat(z0[0], w[0, :].T) * sc.x_scale
 
     def guess(t_s: np.ndarray, x_s: np.ndarray) -> np.ndarray:
         return _guess_from_samples(t_s, x_s, nodes[1:], nz, sc)
 
-    return _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, nz)
+    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess)
 
 
-def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, nz) -> TrajectoryNLP:
-    wv = ca.vertcat(*w)
-    n = wv.numel()
-    lbw = np.full(n, -np.inf)
-    ubw = np.full(n, np.inf)
+def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess) -> TrajectoryNLP:
+    n = w.numel()
     return TrajectoryNLP(
-        w=wv,
-        lbw=lbw,
-        ubw=ubw,
-        defects=ca.vertcat(*defects),
-        decel=ca.vertcat(*decel),
-        stroke=ca.vertcat(*stroke),
-        times=np.array(times),
+        w=w,
+        lbw=np.full(n, -np.inf),
+        ubw=np.full(n, np.inf),
+        defects=ca.vec(defects),
+        decel=ca.vec(decel),
+        stroke=ca.vec(stroke),
+        times=np.asarray(times),
         nodes=nodes,
-        node_x=ca.vertcat(*node_x),
+        node_x=node_x,
         guess=guess,
     )
 

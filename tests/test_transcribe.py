@@ -62,10 +62,16 @@ def test_grid_convergence_order(make, order):
     assert errors[-1] < 1e-6 * 0.05  # and accurate in absolute terms at the finest grid
 
 
-def test_mesh_has_every_pulse_corner():
+def test_mesh_has_every_pulse_corner_and_a_fixed_count():
+    """Exactly N intervals (the NLP's structure must not depend on the design), every pulse
+    corner and every extra knot a node, and K segments between knots sharing N intervals
+    by length: each interval shorter than t_end/(N − K) (see :func:`mesh`)."""
     pulse = pulses.table_i("transport", 80)
-    nodes = mesh(pulse, 0.4, 50)
-    for c in pulse.corners():
+    knots = (0.0123, 0.2011)
+    nodes = mesh(pulse, 0.4, 50, knots)
+    assert nodes.size == 51
+    for c in (*pulse.corners(), *knots):
         assert np.min(np.abs(nodes - c)) < 1e-15
-    assert np.max(np.diff(nodes)) <= 0.4 / 50 * (1 + 1e-12)
+    segments = len({0.0, 0.4, *pulse.corners(), *knots}) - 1
+    assert np.max(np.diff(nodes)) < 0.4 / (50 - segments)
     assert nodes[0] == 0.0 and nodes[-1] == pytest.approx(0.4)
