@@ -220,6 +220,7 @@ _LAZY_VERBS = {
     "fit-pulse": ("records", "filter a crash record (CFC) and fit the report's pulse model"),
     "charts": ("naca1332", "redraw NACA Report 1332's charts and check its stated numbers"),
     "design-chart": ("design_chart", "the report's seat design method beside the exact answer"),
+    "robust": ("robust", "Monte Carlo: chance of exceeding each limit, uncertain pulse/occupant"),
 }
 
 
