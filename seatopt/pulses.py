@@ -17,6 +17,7 @@ Magnitudes given as strings are parsed by :func:`seatopt.units.parse` ("18 g", "
 
 from __future__ import annotations
 
+import bisect
 import math
 import re
 from dataclasses import dataclass, field, replace
@@ -49,9 +50,61 @@ __all__ = [
     "TABLE_I",
     "DIRECTION_FACTORS",
     "RISE_SHAPES",
+    "Form",
 ]
 
 RISE_SHAPES = ("linear", "cycloidal", "haversine")
+
+Sines = tuple[tuple[float, float, float], ...]
+Form = tuple[float, float, Sines]
+"""A pulse in closed form on an interval: ``(c0, c1, ((A, Ω, φ), ...))`` stands for
+a(t) = c0 + c1·t + Σ A·sin(Ω·t + φ) (SI; t is absolute time)."""
+
+ZERO_FORM: Form = (0.0, 0.0, ())
+
+# Corners closer than this (s) are one corner to the simulator (its ``_merge_close``): a
+# closed form may be used across such a sliver.
+_CORNER_TOL = 1e-9
+
+
+def _add_forms(forms) -> Form | None:
+    """The sum of closed forms (None if any is None)."""
+    c0, c1, sines = 0.0, 0.0, []
+    for f in forms:
+        if f is None:
+            return None
+        c0, c1 = c0 + f[0], c1 + f[1]
+        sines += [s for s in f[2] if s[0] != 0.0]
+    return c0, c1, tuple(sines)
+
+
+def _pick_form(t0: float, t1: float, edges, forms) -> Form | None:
+    """The closed form on [t0, t1] of a piecewise pulse: ``forms[i]`` on
+    [edges[i], edges[i + 1]], zero outside [edges[0], edges[-1]].  None if [t0, t1] reaches
+    over an edge (by more than the corner tolerance)."""
+    tm = 0.5 * (t0 + t1)
+    if tm <= edges[0]:
+        lo, hi, form = -math.inf, edges[0], ZERO_FORM
+    elif tm >= edges[-1]:
+        lo, hi, form = edges[-1], math.inf, ZERO_FORM
+    else:
+        i = bisect.bisect_right(edges, tm) - 1
+        lo, hi, form = edges[i], edges[i + 1], forms[i]
+    if t0 < lo - _CORNER_TOL or t1 > hi + _CORNER_TOL:
+        return None
+    return form
+
+
+def _rise_form(shape: str, amplitude: float, alpha: float, beta: float) -> Form:
+    """A·r(u) with u = α·t + β in closed form (r of :func:`_rise`)."""
+    a = amplitude
+    if shape == "linear":
+        return a * beta, a * alpha, ()
+    if shape == "cycloidal":  # A·u − A/(2π)·sin(2πu)
+        two_pi = 2.0 * math.pi
+        return a * beta, a * alpha, ((-a / two_pi, two_pi * alpha, two_pi * beta),)
+    # haversine: A/2 − (A/2)·cos(πu) = A/2 − (A/2)·sin(πu + π/2)
+    return 0.5 * a, 0.0, ((-0.5 * a, math.pi * alpha, math.pi * beta + 0.5 * math.pi),)
 
 
 def _positive(value: float, name: str, what: str) -> None:
@@ -115,6 +168,15 @@ class Pulse:
         the parts of a sum whose support misses the interval are dropped."""
         return self if self.start < t1 and self.end > t0 else None
 
+    def closed_form(self, t0: float, t1: float) -> Form | None:
+        """a(t) on [t0, t1] as c0 + c1·t + Σ A·sin(Ω·t + φ) (a :data:`Form`), or None.
+
+        None when [t0, t1] reaches over one of the pulse's corners, or when the pulse has no
+        such form there.  The exact simulator integrates a segment between corners in
+        closed form when it has one, numerically otherwise.
+        """
+        return None
+
 
 @dataclass(frozen=True)
 class HalfSine(Pulse):
@@ -157,6 +219,11 @@ class HalfSine(Pulse):
 
     def corners(self) -> list[float]:
         return [self.start, self.end]
+
+    def closed_form(self, t0: float, t1: float) -> Form | None:
+        omega = math.pi / self.width
+        form = (0.0, 0.0, ((self.amplitude, omega, -omega * self.start),))
+        return _pick_form(t0, t1, [self.start, self.end], [form])
 
     def scaled(self, factor: float) -> HalfSine:
         return replace(self, amplitude=self.amplitude * factor)
@@ -224,6 +291,16 @@ class Trapezoid(Pulse):
         t1 = self.start + self.rise
         return [self.start, t1, t1 + self.dwell, self.end]
 
+    def closed_form(self, t0: float, t1: float) -> Form | None:
+        edges = self.corners()
+        a, t3 = self.amplitude, self.end
+        forms = [
+            _rise_form(self.shape, a, 1.0 / self.rise, -self.start / self.rise),
+            (a, 0.0, ()),
+            _rise_form(self.shape, a, -1.0 / self.decay, t3 / self.decay),
+        ]
+        return _pick_form(t0, t1, edges, forms)
+
     def scaled(self, factor: float) -> Trapezoid:
         return replace(self, amplitude=self.amplitude * factor)
 
@@ -273,6 +350,14 @@ class Triangle(Pulse):
 
     def corners(self) -> list[float]:
         return [self.start, self.start + self.rise, self.end]
+
+    def closed_form(self, t0: float, t1: float) -> Form | None:
+        a, tp, fall = self.amplitude, self.start + self.rise, self.width - self.rise
+        up = _rise_form("linear", a, 1.0 / self.rise, -self.start / self.rise)
+        if fall <= 0.0:
+            return _pick_form(t0, t1, [self.start, tp], [up])
+        down = _rise_form("linear", a, -1.0 / fall, self.end / fall)
+        return _pick_form(t0, t1, [self.start, tp, self.end], [up, down])
 
     def scaled(self, factor: float) -> Triangle:
         return replace(self, amplitude=self.amplitude * factor)
@@ -342,6 +427,9 @@ class Composite(Pulse):
         for s in self.secondaries:
             out += s.corners()
         return sorted(set(out))
+
+    def closed_form(self, t0: float, t1: float) -> Form | None:
+        return _add_forms(p.closed_form(t0, t1) for p in (self.base, *self.secondaries))
 
     def with_secondary_start(self, *starts: float) -> Composite:
         """The same pulse with its secondary pulses starting at ``starts`` (s)."""
@@ -416,6 +504,9 @@ class Sequence(Pulse):
 
     def corners(self) -> list[float]:
         return sorted({c for p in self.pulses for c in p.corners()})
+
+    def closed_form(self, t0: float, t1: float) -> Form | None:
+        return _add_forms(p.closed_form(t0, t1) for p in self.pulses)
 
     def shifted(self, dt: float) -> Sequence:
         return Sequence(tuple(p.shifted(dt) for p in self.pulses))
@@ -495,6 +586,18 @@ class Record(Pulse):
         if self.time.size <= self._ALL_CORNERS:
             return math.inf
         return float(np.median(np.diff(self.time)))
+
+    def closed_form(self, t0: float, t1: float) -> Form | None:
+        """The linear interpolant on [t0, t1] if it lies within one sample interval."""
+        tt = self.time + self.start
+        tm = 0.5 * (t0 + t1)
+        if tm <= tt[0] or tm >= tt[-1]:
+            return _pick_form(t0, t1, [float(tt[0]), float(tt[-1])], [ZERO_FORM])
+        i = int(np.searchsorted(tt, tm, side="right")) - 1
+        lo, hi = float(tt[i]), float(tt[i + 1])
+        slope = (float(self.values[i + 1]) - float(self.values[i])) / (hi - lo)
+        form = (float(self.values[i]) - slope * lo, slope, ())
+        return _pick_form(t0, t1, [lo, hi], [form])
 
     def scaled(self, factor: float) -> Record:
         return Record(self.time, self.values * factor, self.name, self.start)

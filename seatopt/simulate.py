@@ -36,6 +36,7 @@ from .units import G0, parse
 __all__ = ["simulate", "Trajectory", "Event"]
 
 _RTOL = 1e-10
+_METHODS = ("auto", "dop853")
 
 
 @dataclass(frozen=True)
@@ -155,6 +156,7 @@ class _Model:
         self.n_backbone = len(seat.kink_labels())
         self.labels = seat.kink_labels() + seat.contact_labels(mass)
         self.contact = self.n_backbone  # index of the "contact" kink
+        self._affine: dict = {}
 
     def _frozen(self, x: float, v: float, mode: _Mode):
         fr = Frozen(mode.signs)
@@ -168,6 +170,15 @@ class _Model:
         return f, e, fr.switches
 
     def affine(self, mode: _Mode) -> _Affine:
+        """The mode's affine rows (cached: turning points re-enter the same mode)."""
+        frozen_line = self.seat.hysteretic and not mode.loading
+        key = (tuple(mode.signs), mode.u_m, mode.f_m) if frozen_line else tuple(mode.signs)
+        aff = self._affine.get(key)
+        if aff is None:
+            aff = self._affine[key] = self._new_affine(mode)
+        return aff
+
+    def _new_affine(self, mode: _Mode) -> _Affine:
         pts = [self._frozen(x, v, mode) for x, v in ((0.0, 0.0), (1.0, 0.0), (0.0, 1.0))]
         f, e, z = (np.array([p[j] for p in pts], dtype=float) for j in range(3))
 
@@ -287,6 +298,303 @@ def _step_events(events, g_old, g_new, solver, step_sol, t_old, t_new, t_ev, y_e
     return None
 
 
+class _Ev:
+    """An event function g = r·(x, ẋ, 1) + q·ẍ, with solve_ivp's ``terminal`` and
+    ``direction``.  q ≠ 0 only for a force maximum (dF/dt = 0), where ``accel`` gives ẍ.
+
+    The numerical integrator calls it; the closed-form propagator reads its coefficients
+    (every event is linear in the propagator's state).
+    """
+
+    __slots__ = ("row", "terminal", "direction", "acc", "accel")
+
+    def __init__(self, row, terminal: bool, direction: int, acc: float = 0.0, accel=None):
+        self.row, self.terminal, self.direction = row, terminal, direction
+        self.acc, self.accel = acc, accel
+
+    def __call__(self, t: float, y) -> float:
+        g = self.row[0] * y[0] + self.row[1] * y[1] + self.row[2]
+        if self.acc:
+            g += self.acc * self.accel(t, y[0], y[1])
+        return g
+
+
+# The closed-form propagator: Taylor order, largest ρ·h (ρ bounds the system's rates; 1/2
+# rad is 1/12 of the fastest period present, finer than the quarter period that keeps a
+# sign change of an event function from hiding inside a step), fewest steps per segment (a
+# polynomial pulse and no oscillation: still sampled), steps propagated per chunk.
+_ORDER = 15  # truncation (ρh)^16/16! < 1e-18 at ρh = 1/2
+_THETA = 0.5
+_MIN_STEPS = 8
+_CHUNK = 32
+_FIRST_CHUNK = 8  # most modes end within a few steps
+_HANKEL = np.add.outer(np.arange(_ORDER + 1), np.arange(_ORDER + 1))
+_INV_HANKEL = 1.0 / (_HANKEL + 1.0)  # ∫₀¹ σ^(n+m) dσ
+# (N+1)² -> 2N+1: sums the products of two series' coefficients into their product's
+_ANTIDIAG = (_HANKEL.reshape(-1, 1) == np.arange(2 * _ORDER + 1)).astype(float)
+_DEGREES = np.arange(_ORDER + 1)
+_INV_FACTORIAL = 1.0 / np.array([math.factorial(j) for j in range(_ORDER + 1)], dtype=float)
+
+
+def _powers(a: np.ndarray, n: int) -> np.ndarray:
+    """I, A, A², …, Aⁿ stacked, by doubling (about log₂ n batched products)."""
+    out = np.empty((n + 1, *a.shape))
+    out[0] = np.eye(a.shape[0])
+    out[1] = a
+    have = 1
+    while have < n:
+        take = min(have, n - have)
+        out[have + 1 : have + 1 + take] = out[have] @ out[1 : 1 + take]
+        have += take
+    return out
+
+
+class _Linear:
+    """A mode on a pulse segment in closed form: the autonomous linear system ż = M z.
+
+    z = (x, ẋ, 1, t, sin ψ₁, cos ψ₁, …), ψ_k = Ω_k·t + φ_k: the segment's pulse
+    c0 + c1·t + Σ A_k sin ψ_k (:meth:`seatopt.pulses.Pulse.closed_form`) and the mode's
+    affine force are linear in z, so z(t) = exp(M (t − t₀)) z₀ exactly, whatever the
+    stiffness, damping, resonance or free flight.  Over a step h from z_j,
+    z(t_j + σh) = Σₙ σⁿ Bₙ z_j with Bₙ = (Mh)ⁿ/n! (n ≤ 15): the exponential's Taylor series,
+    whose remainder is below 1e-18 of the state for ρh ≤ 1/2, so every step carries an
+    exact dense output.  The work W and the viscous dissipation D_v have quadratic
+    integrands v·(q·z); their Taylor coefficients are products of the series of v and q·z,
+    integrated term by term.
+    """
+
+    def __init__(self, aff: _Affine, m: float, g_w: float, form, span: float):
+        c0, c1, sines = form
+        n = 4 + 2 * len(sines)
+        mat = np.zeros((n, n))
+        fx, fv, f0 = aff.force
+        mat[0, 1] = 1.0
+        mat[1, :4] = (-fx / m, -fv / m, c0 + g_w - f0 / m, c1)
+        mat[3, 2] = 1.0
+        rate = math.sqrt(abs(fx) / m) + abs(fv) / m
+        load = np.zeros(n)  # a + g_w
+        load[2:4] = (c0 + g_w, c1)
+        for k, (amp, omega, _) in enumerate(sines):
+            i = 4 + 2 * k
+            mat[1, i] = load[i] = amp
+            mat[i, i + 1], mat[i + 1, i] = omega, -omega
+            rate = max(rate, abs(omega))  # M is block triangular: its spectrum is the union
+        self.sines, self.mat, self.n = sines, mat, n
+        self.h = span / _MIN_STEPS if rate == 0.0 else min(span / _MIN_STEPS, _THETA / rate)
+        taylor = _powers(mat * self.h, _ORDER) * _INV_FACTORIAL[:, None, None]
+        self.taylor = taylor
+        # (n, (N+1)·n): z @ by_state gives the Taylor coefficients of z(σ), flattened
+        self.by_state = taylor.transpose(2, 0, 1).reshape(n, -1)
+        px, pv, p0 = aff.powered
+        viscous = np.zeros(n)
+        viscous[:3] = (fx - px, fv - pv, f0 - p0)
+        # (n, 3·(N+1)): z @ series gives the coefficients of ẋ, m(a + g_w), F − e·[contact]
+        rows = np.stack([np.eye(n)[0], np.eye(n)[1], m * load, viscous])
+        series = np.matmul(rows, taylor)  # (N+1, 4, n)
+        # z @ series: Taylor coefficients of x, ẋ, m(a + g_w) and F − e·[contact]
+        self.series = series.transpose(2, 1, 0).reshape(n, -1)
+        # over a whole step, the gains of W and D_v are quadratic forms z·S·z: (2, n, n)
+        lhs = series[:, 1, :].T @ _INV_HANKEL
+        self.full = self.h * np.matmul(lhs, series[:, 2:, :].transpose(1, 0, 2))
+        self.phi = taylor.sum(axis=0)
+        self._powers = np.empty((0, n, n))
+
+    def powers(self, size: int) -> np.ndarray:
+        """I, Φ, Φ², …, Φ^size (on demand: most modes end within a few steps)."""
+        if len(self._powers) <= size:
+            self._powers = _powers(self.phi, max(size, 2 * (len(self._powers) - 1), 1))
+        return self._powers[: size + 1]
+
+    def start(self, t0: float, y0) -> np.ndarray:
+        z = np.empty(self.mat.shape[0])
+        z[:4] = (y0[0], y0[1], 1.0, t0)
+        for k, (_, omega, phase) in enumerate(self.sines):
+            psi = omega * t0 + phase
+            z[4 + 2 * k], z[5 + 2 * k] = math.sin(psi), math.cos(psi)
+        return z
+
+    def event_row(self, ev: _Ev) -> np.ndarray:
+        row = np.zeros(self.mat.shape[0])
+        row[:3] = ev.row
+        if ev.acc:
+            row += ev.acc * self.mat[1]
+        return row
+
+    def at(self, z: np.ndarray, sigma: float) -> np.ndarray:
+        """The state at a fraction ``sigma`` of a step from state ``z``."""
+        coef = (z @ self.by_state).reshape(_ORDER + 1, self.n)
+        return (sigma**_DEGREES) @ coef
+
+    def points(self, z: np.ndarray, sigma: np.ndarray) -> np.ndarray:
+        """x, ẋ and the gains of W and D_v at fractions ``sigma`` (K,) of steps from states
+        ``z`` (K, n): (K, 4)."""
+        k = len(z)
+        coef = (z @ self.series).reshape(k, 4, _ORDER + 1)
+        xv = np.matmul(coef[:, :2], (sigma[:, None] ** _DEGREES)[:, :, None])[:, :, 0]
+        weights = sigma[:, None, None] ** (_HANKEL + 1) * _INV_HANKEL  # ∫₀^σ s^(n+m) ds
+        gain = np.matmul(np.matmul(coef[:, 1:2], weights), coef[:, 2:].transpose(0, 2, 1))
+        return np.concatenate([xv, self.h * gain[:, 0]], axis=1)
+
+
+class _ClosedDense:
+    """Dense output of a closed-form piece: the Taylor series of the step holding t."""
+
+    def __init__(self, lin: _Linear, t: np.ndarray, z: np.ndarray, w: np.ndarray, d: np.ndarray):
+        self.lin, self.t, self.z, self.w, self.d = lin, t, z, w, d
+
+    def __call__(self, t):
+        scalar = np.ndim(t) == 0
+        tt = np.atleast_1d(np.asarray(t, dtype=float))
+        k = np.clip(np.searchsorted(self.t, tt, side="right") - 1, 0, self.t.size - 2)
+        sigma = (tt - self.t[k]) / self.lin.h
+        y = self.lin.points(self.z[k], sigma).T
+        y[2] += self.w[k]
+        y[3] += self.d[k]
+        return y[:, 0] if scalar else y
+
+
+def _horner(c: list[float], s: float) -> tuple[float, float]:
+    """Value and derivative at s of the polynomial with coefficients ``c`` (highest first)."""
+    f, df = 0.0, 0.0
+    for a in c:
+        df = df * s + f
+        f = f * s + a
+    return f, df
+
+
+def _poly_root(c: list[float], lo: float, hi: float) -> float:
+    """The root in [lo, hi] of a polynomial that changes sign there: Newton's method kept
+    inside the shrinking bracket (bisection when a step leaves it), to 1e-15."""
+    f_lo, f_hi = _horner(c, lo)[0], _horner(c, hi)[0]
+    if f_lo == 0.0 or f_hi == 0.0 or (f_lo > 0.0) == (f_hi > 0.0):
+        # a zero at an end, or a sign change at round-off level: the end nearer zero
+        return lo if abs(f_lo) <= abs(f_hi) else hi
+    x = lo - f_lo * (hi - lo) / (f_hi - f_lo)
+    for _ in range(200):
+        f, df = _horner(c, x)
+        if f == 0.0:
+            return x
+        if (f > 0.0) == (f_lo > 0.0):
+            lo = x
+        else:
+            hi = x
+        x_new = x - f / df if df != 0.0 else lo - 1.0
+        if not lo <= x_new <= hi:
+            x_new = 0.5 * (lo + hi)
+        if abs(x_new - x) <= 1e-15 or hi - lo <= 1e-15:
+            return x_new
+        x = x_new
+    return x
+
+
+# Where an event function may have a root inside a step without changing sign over it (a
+# double crossing: ẋ falling through zero and back within a step of a slow mode), the
+# step's Taylor series is sampled this finely to find the first crossing.
+_SAMPLES = np.linspace(0.0, 1.0, 65)[:, None] ** _DEGREES  # (65, N+1)
+
+
+def _first_crossing(coef: np.ndarray, direction: int, s_end: float) -> float | None:
+    """σ of the first crossing, in ``direction``, of the polynomial with coefficients
+    ``coef`` (lowest first) on [0, s_end] (sampled at 64 intervals, then Newton), or None."""
+    g = _SAMPLES @ (coef * s_end**_DEGREES)
+    lo, hi = g[:-1], g[1:]
+    up = (lo <= 0.0) & (hi >= 0.0) if direction >= 0 else np.zeros(lo.size, dtype=bool)
+    down = (lo >= 0.0) & (hi <= 0.0) if direction <= 0 else np.zeros(lo.size, dtype=bool)
+    hits = np.flatnonzero(up | down)
+    if not hits.size:
+        return None
+    j = int(hits[0])
+    u = _poly_root((coef * s_end**_DEGREES)[::-1].tolist(), j / 64.0, (j + 1) / 64.0)
+    return u * s_end
+
+
+def _step_roots(coef: np.ndarray, which, dirs, s_end: float) -> list:
+    """(σ, i) of the first crossing of each event ``which`` inside a step (σ ∈ [0, s_end]),
+    from the events' Taylor coefficients ``coef`` (N+1, events), in time order."""
+    roots = []
+    for i in which:
+        s_r = _first_crossing(coef[:, i], dirs[i], s_end)
+        if s_r is not None:
+            roots.append((s_r, i))
+    roots.sort()
+    return roots
+
+
+_NO_TIMES = np.empty(0)
+_NO_STATES = np.empty((0, 4))
+
+
+def _closed_solve(lin: _Linear, t0: float, t1: float, y0, events) -> _Solution:
+    """The closed-form counterpart of :func:`_dop853`: the same events, with the same
+    semantics (a crossing in the event's direction; roots in time order; the first
+    terminal root ends the run), on the steps of :class:`_Linear`.
+
+    Every step's event functions are polynomials (their Taylor series): a step can hold a
+    root only where |g(0)| ≤ Σₙ₌₁ |cₙ|, the bound of the change over the step, and only
+    those steps are searched, so a double crossing inside a step is not missed.
+    """
+    h = lin.h
+    z = lin.start(t0, y0)
+    evs = np.zeros((len(events), lin.n))
+    evs[:, :3] = [ev.row for ev in events]
+    evs += np.outer([ev.acc for ev in events], lin.mat[1])
+    dirs = [ev.direction for ev in events]
+    n_full = max(1, math.ceil((t1 - t0) / h - 1e-9)) - 1
+    end = (t1 - t0) / h - n_full  # σ of the last step
+    grid, hits, stop, done = [], [], False, 0
+    while True:
+        size = min(_CHUNK if done else _FIRST_CHUNK, n_full - done)
+        chunk = lin.powers(size) @ z  # z, Φz, …, Φ^size z
+        last = done + size == n_full
+        if last:  # and the last step, to t1
+            chunk = np.concatenate([chunk, lin.at(chunk[-1], end)[None]])
+        steps = len(chunk) - 1
+        coef = (chunk[:-1] @ lin.by_state).reshape(steps, _ORDER + 1, lin.n) @ evs.T
+        spread = np.abs(coef[:, 1:]).sum(axis=1)  # (steps, events)
+        may = np.abs(coef[:, 0]) <= spread
+        for r in np.flatnonzero(may.any(axis=1)):
+            s_end = end if last and r == size else 1.0
+            for s_r, i in _step_roots(coef[r], np.flatnonzero(may[r]), dirs, s_end):
+                hits.append((done + r, s_r, i))
+                if events[i].terminal:
+                    stop = True
+                    break
+            if stop:
+                grid.append(chunk[: r + 1])
+                break
+        if stop:
+            break
+        grid.append(chunk[: size + 1] if last else chunk[:size])
+        if last:
+            hits.append((n_full, end, -1))  # the end of the run, at t1
+            break
+        z, done = chunk[size], done + size
+    return _closed_solution(lin, t0, t1, np.concatenate(grid), hits, y0, len(events), stop)
+
+
+def _closed_solution(lin: _Linear, t0, t1, grid, hits, y0, n_events, stop) -> _Solution:
+    """Assemble :func:`_closed_solve`'s run: the states at the whole steps ``grid`` (from
+    t0 on), and the points ``hits`` (step, σ, event; the last one ends the run)."""
+    gains = np.einsum("ki,rij,kj->rk", grid[:-1], lin.full, grid[:-1])
+    energies = np.zeros((2, len(grid)))
+    np.cumsum(gains, axis=1, out=energies[:, 1:])
+    energies += np.reshape(y0[2:4], (2, 1))
+    step = np.array([hit[0] for hit in hits])
+    sigma = np.array([hit[1] for hit in hits])
+    y_hit = lin.points(grid[step], sigma).T
+    y_hit[2:] += energies[:, step]
+    t_hit = t0 + lin.h * (step + sigma)
+    t = np.append(t0 + lin.h * np.arange(len(grid)), t_hit[-1] if stop else t1)
+    y = np.concatenate([grid[:, :2].T, energies], axis=0)
+    y = np.concatenate([y, y_hit[:, -1:]], axis=1)
+    t_ev, y_ev = [_NO_TIMES] * n_events, [_NO_STATES] * n_events
+    for i in {hit[2] for hit in hits if hit[2] >= 0}:
+        k = [j for j, hit in enumerate(hits) if hit[2] == i]
+        t_ev[i], y_ev[i] = t_hit[k], y_hit[:, k].T
+    dense = _ClosedDense(lin, t, grid, energies[0], energies[1])
+    return _Solution(t, y, t_ev, y_ev, 1 if stop else 0, dense)
+
+
 def _merge_close(times: list[float]) -> list[float]:
     """Pulse corners closer than 1e-9 s are one corner: a sliver segment between them would
     be shorter than the integrator can step (a secondary pulse placed a hair after the base
@@ -339,6 +647,7 @@ def simulate(
     g: float = G0,
     dt_out: float | None = None,
     rtol: float = _RTOL,
+    method: str = "auto",
 ) -> Trajectory:
     """Simulate the seat and occupant through a floor deceleration pulse, exactly.
 
@@ -367,7 +676,13 @@ def simulate(
         default the trajectory holds the integrator's steps, every event and every extremum
         of force and distortion (exact points; peaks never depend on the grid).
     rtol : float
-        Relative tolerance of the integrator (absolute tolerances are scaled to the run).
+        Relative tolerance of the numerical integrator (absolute tolerances are scaled to
+        the run).
+    method : {"auto", "dop853"}
+        ``"auto"``: every mode on a pulse segment with a closed form (every preset pulse, a
+        short record) is propagated in closed form (the matrix exponential of the mode's
+        linear system, exact to round-off); DOP853 integrates the rest (a long record).
+        ``"dop853"``: DOP853 everywhere, at ``rtol`` (the independent check of the first).
 
     Returns
     -------
@@ -376,8 +691,10 @@ def simulate(
     m = parse(mass, "mass", "mass")
     if not m > 0 or not math.isfinite(m):
         raise ValueError(f"simulate: mass must be positive and finite, got {mass!r}")
+    if method not in _METHODS:
+        raise ValueError(f"simulate: method must be one of {_METHODS}, got {method!r}")
     model = _Model(seat, m, g if weight else 0.0, pulse)
-    runner = _Runner(model, parse(v0, "velocity", "v0"), rtol)
+    runner = _Runner(model, parse(v0, "velocity", "v0"), rtol, closed=method == "auto")
     runner.dense = dt_out is not None
     runner.run(None if t_end is None else parse(t_end, "time", "t_end"))
     return runner.trajectory(g, dt_out)
@@ -397,8 +714,12 @@ class _Piece:
 class _Runner:
     """Mode-by-mode integration with events; collects the pieces of the trajectory."""
 
-    def __init__(self, model: _Model, v0: float, rtol: float):
+    def __init__(self, model: _Model, v0: float, rtol: float, closed: bool = True):
         self.model = model
+        self.closed = closed
+        self.form = None  # the pulse's closed form on the current segment
+        self.segment = (0.0, 0.0)
+        self._linear: dict = {}  # (affine rows, segment) -> _Linear
         seat = model.seat
         self.rtol = rtol
         x0 = _initial_state(seat, model.m, model.g_w)
@@ -415,6 +736,8 @@ class _Runner:
         scale_x = scale_v / (2 * math.pi * self.f_n)
         scale_e = 0.5 * model.m * scale_v**2
         self.atol = np.array([scale_x, scale_v, scale_e, scale_e]) * rtol
+        # ẋ below this is zero (round-off at rest): where turning points are watched from
+        self.v_tol = 1e-12 * scale_v
         self.pieces: list[_Piece] = []
         self.events: list[Event] = []
         self.broke = False
@@ -454,14 +777,7 @@ class _Runner:
         events, kinds = [], []
 
         def linear(row, terminal, direction, bias=0.0):
-            ax, bv, c = row
-            c = c + bias
-
-            def ev(t, y):
-                return ax * y[0] + bv * y[1] + c
-
-            ev.terminal, ev.direction = terminal, direction
-            return ev
+            return _Ev((row[0], row[1], row[2] + bias), terminal, direction)
 
         seen = []
         for i, row in enumerate(aff.switches):
@@ -477,7 +793,10 @@ class _Runner:
             events.append(linear(row, True, -1 if mode.signs[i] else 1, bias))
             kinds.append(("switch", i))
         if seat.hysteretic and mode.loading:
-            events.append(linear((0.0, 1.0, 0.0), True, -1))
+            # from a hair above ẋ = 0 (the run's velocity resolution), so that a run at rest
+            # (in the slack or at equilibrium, before a pulse starts) does not unload at once
+            bias = 1e-12 * abs(self.state[1]) + self.v_tol
+            events.append(linear((0.0, 1.0, 0.0), True, -1, bias))
             kinds.append(("unload", None))
             if math.isfinite(seat.break_stroke):
                 events.append(linear((1.0, 0.0, -seat.slack - seat.break_stroke), True, 1))
@@ -489,24 +808,24 @@ class _Runner:
             # Stop at every turning point: between two, x is monotonic, so no kink of the
             # distortion can be crossed twice inside one (possibly long) integrator step.
             rising = self._rising()
-            bias = 1e-12 * (abs(self.state[1]) + 1e-300) * (1.0 if rising else -1.0)
+            bias = (1e-12 * abs(self.state[1]) + self.v_tol) * (1.0 if rising else -1.0)
             events.append(linear((0.0, 1.0, 0.0), True, -1 if rising else 1, bias))
             kinds.append(("turn", None))
         fx, fv, _ = aff.force
         if fv != 0.0:  # undamped, F peaks where ẋ = 0: at a turning point or an unloading
 
-            def force_max(t, y):
-                return fx * y[1] + fv * self._accel(t, y[0], y[1], aff)
+            def accel(t, x, v):
+                return self._accel(t, x, v, aff)
 
-            force_max.terminal, force_max.direction = False, -1
-            events.append(force_max)
+            # dF/dt = fx·ẋ + fv·ẍ
+            events.append(_Ev((0.0, fx, 0.0), False, -1, acc=fv, accel=accel))
             kinds.append(("force max", None))
         return events, kinds
 
     def _rising(self) -> bool:
         """Whether the distortion grows from the current state (ẋ > 0, or ẍ > 0 at ẋ = 0)."""
         x, v = float(self.state[0]), float(self.state[1])
-        if abs(v) > 1e-12 * self.atol[1] / self.rtol:
+        if abs(v) > self.v_tol:
             return v > 0.0
         aff = self.model.affine(self.mode)
         acc = self._accel(self.t, x, v, aff)
@@ -519,6 +838,7 @@ class _Runner:
     def run(self, t_stop: float | None) -> None:
         pulse = self.model.pulse
         corners = _merge_close(sorted({c for c in pulse.corners() if c > self.t}))
+        t_start = self.t
         period = 1.0 / self.f_n
         cap = pulse.end + max(1.0, 10.0 * period) if t_stop is None else t_stop
         max_step = pulse.max_step()
@@ -529,6 +849,8 @@ class _Runner:
                 break
             nxt = [c for c in corners if c > self.t + 1e-15]
             t_seg = min(nxt[0], cap) if nxt else cap
+            if self.closed:
+                self._enter_segment(corners, t_start, t_seg)
             t_before = self.t
             done = self._integrate(self.t, t_seg, post, max_step)
             stalls = stalls + 1 if self.t <= t_before else 0
@@ -537,6 +859,14 @@ class _Runner:
             if done == "peak":
                 self.peak_found = True
                 cap = min(cap, self.t + 0.5 * period)
+
+    def _enter_segment(self, corners: list[float], t_start: float, t_seg: float) -> None:
+        """The pulse's closed form on the segment [last corner, t_seg] holding ``self.t``."""
+        before = [c for c in corners if c <= self.t + 1e-15]
+        seg = (before[-1] if before else t_start, t_seg)
+        if seg != self.segment:
+            self.segment = seg
+            self.form = self.model.pulse.closed_form(*seg)
 
     def _left_for_good(self) -> bool:
         """Weightless, out of contact and moving away after the pulse: nothing more happens."""
@@ -547,6 +877,14 @@ class _Runner:
         )
 
     def _solve(self, aff: _Affine, t0: float, t1: float, events, max_step: float, dense: bool):
+        if self.form is not None:
+            key = (id(aff), self.segment)  # affine rows are cached by the model: ids hold
+            lin = self._linear.get(key)
+            if lin is None:
+                span = self.segment[1] - self.segment[0]
+                lin = _Linear(aff, self.model.m, self.model.g_w, self.form, span)
+                self._linear[key] = lin
+            return _closed_solve(lin, t0, t1, self.state, events)
         sol = _dop853(
             self._rhs(aff, t0, t1),
             t0,
@@ -573,7 +911,8 @@ class _Runner:
         ended_by = {
             kinds[i][1] for i, te in enumerate(sol.t_events) if te.size and events[i].terminal
         }
-        if not self.dense and self._ends_astray(mode, aff, sol.y[:, -1], ended_by):
+        astray = self._ends_astray(mode, aff, sol.y[:, -1], ended_by)
+        if astray and sol.sol is None:
             sol = self._solve(aff, t0, t1, events, max_step, True)  # to find the crossing
         self.state = state0
         piece = _Piece(sol.t, sol.y, mode.copy(), aff, sol.sol)
@@ -583,7 +922,7 @@ class _Runner:
                 piece.extra_y += list(ye)
         self.pieces.append(piece)
         self.t, self.state = float(sol.t[-1]), sol.y[:, -1].copy()
-        missed = self._missed_switch(mode, aff, piece)
+        missed = self._missed_switch(mode, aff, piece) if astray else None
         if missed is not None:
             return self._switch(mode, aff, [("switch", missed)], post)
         if sol.status == 0:
@@ -683,7 +1022,7 @@ class _Runner:
                         new.signs[j] = not mode.signs[j]
                         flipped.add(j)
                 self._label(idx, mode, x)
-        self._settle(new, aff, flipped, x, v)
+        self._settle(mode, new, aff, flipped, x, v)
         self.mode = new
         return result
 
@@ -700,22 +1039,31 @@ class _Runner:
             label = f"{label} (reversed)"
         self.events.append(Event(self.t, label, x))
 
-    def _settle(self, new: _Mode, aff: _Affine, flipped: set, x: float, v: float) -> None:
+    def _settle(
+        self, old: _Mode, new: _Mode, aff: _Affine, flipped: set, x: float, v: float
+    ) -> None:
         """Make every other branch agree with the state (ties between kinks, round-off)."""
         h = 1e-7 / self.f_n
-        acc = self._accel(self.t, x, v, aff)
-        xh, vh = x + v * h + 0.5 * acc * h * h, v + acc * h
+
+        def probe(t_acc: float) -> tuple[float, float]:  # the state h later
+            acc = self._accel(t_acc, x, v, aff)
+            return x + v * h + 0.5 * acc * h * h, v + acc * h
+
+        near, later = probe(self.t), None
         for j, row in enumerate(aff.switches):
             if j in flipped or not aff.active[j]:
                 continue
             z = _Affine.at(row, x, v)
             tol = _tolerance(row, self.state)
-            if abs(z) > tol:
+            if abs(z) <= tol:
+                z = _Affine.at(row, *near)
+            if abs(z) <= tol:  # at rest on a pulse rising from zero: the pulse decides
+                later = later or probe(self.t + h)
+                z = _Affine.at(row, *later)
+            if abs(z) > tol and (z > 0) != new.signs[j]:
                 new.signs[j] = z > 0
-            else:
-                zh = _Affine.at(row, xh, vh)
-                if abs(zh) > tol:
-                    new.signs[j] = zh > 0
+                if new.signs[j] != old.signs[j]:
+                    self._label(j, old, x)  # a kink reached at the same instant
 
     # -- assembling the result -----------------------------------------------------------
 
