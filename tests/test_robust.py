@@ -277,6 +277,20 @@ def test_cli_interrupt_and_resume(tmp_path, monkeypatch, capsys):
     assert len(rows) == 13 and rows[0].startswith("sample,peak_scale,duration_scale")
 
 
+def test_shipped_robust_problem(tmp_path, capsys):
+    """problems/robust-transport-80.toml: its [robust] table is read (log-normal mass, 2000
+    samples by default) and the verb runs it (6 samples here, the design given)."""
+    problem = load_sizing("problems/robust-transport-80.toml")
+    model = robust_model(problem.robust, problem.source)
+    assert model.samples == 2000 and model.occupant_mass.distribution == "lognormal"
+    argv = ["robust", problem.source, "--samples", "6", "--design", str(_write_design(tmp_path))]
+    assert main([*argv, "--out", str(tmp_path / "out")]) == 0
+    text = capsys.readouterr().out
+    assert "Monte Carlo       6 of 6 samples (seed 1), 0 failed" in text
+    assert "stroke 305 mm" in text and "any limit" in text
+    assert (tmp_path / "out" / "robust-1.png").read_bytes()[:4] == b"\x89PNG"
+
+
 # --------------------------------------------------------------------------- bad input
 
 

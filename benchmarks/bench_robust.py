@@ -1,0 +1,61 @@
+"""Benchmark: a 2000-sample Monte Carlo study of one design, in one and in two processes.
+
+The design is the optimum of ``problems/min-peak-transport-80.toml`` (elastic-plastic,
+plateau = strength, 1 ft of stroke, Table I transport 80 ft/s) as ``seatopt solve`` gives
+it, written here literally so that the benchmark times the study, not the solver.  The
+uncertainty model is the default of docs/sweeps.md.  Target: 2000 samples in under 60 s.
+
+Prints JSON: wall time per executor, samples per second, the probability of exceeding the
+stroke limit (the same in every run: the samples do not depend on the worker count), and
+whether each run met the target.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+
+from seatopt.executor import Executor
+from seatopt.problem import build_sizing, load_sizing
+from seatopt.robust import robust_model, robust_study
+
+PROBLEM = "problems/min-peak-transport-80.toml"
+DESIGN = {"longitudinal": {"strength": 13679.764114594185, "natural_frequency": 29.31093784272906}}
+SAMPLES = 2000
+TARGET_S = 60.0
+
+
+def run(samples: int = SAMPLES, workers: tuple[int, ...] = (1, 2)) -> dict:
+    sizing = build_sizing(load_sizing(PROBLEM))
+    model = robust_model(None)
+    runs = {}
+    for n in workers:
+        t0 = time.perf_counter()
+        with Executor(workers=n) as ex:  # pool start-up is part of the time
+            res = robust_study(sizing, DESIGN, model, samples=samples, seed=1, executor=ex)
+        wall = time.perf_counter() - t0
+        (lc,) = res.summary["load_cases"]
+        stroke = next(x for x in lc["limits"] if x["limit"] == "stroke")
+        runs[f"workers={n}"] = {
+            "wall_s": wall,
+            "samples_per_s": samples / wall,
+            "completed": res.summary["completed"],
+            "p_stroke_exceeded": stroke["probability"],
+            "ci95": stroke["ci95"],
+            "under_target": wall < TARGET_S,
+        }
+    return {
+        "benchmark": f"Monte Carlo, {samples} samples of one design",
+        "problem": PROBLEM,
+        "design": DESIGN,
+        "model": "defaults (docs/sweeps.md)",
+        "target_s": TARGET_S,
+        "runs": runs,
+        "same_answer": len({json.dumps(r["ci95"]) for r in runs.values()}) == 1,
+    }
+
+
+if __name__ == "__main__":
+    n = int(sys.argv[1]) if len(sys.argv) > 1 else SAMPLES
+    print(json.dumps(run(n), indent=2))
