@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: setup run test lint bench charts clean
+.PHONY: setup run test lint bench charts reports clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -29,6 +29,14 @@ lint: $(STAMP)
 ## Regenerate the NACA Report 1332 reproduction (reports/naca1332/).
 charts: $(STAMP)
 	$(BIN)/seatopt charts --out reports/naca1332
+
+## Regenerate the report of every shipped sizing problem (reports/<problem>/), in 2 processes.
+reports: $(STAMP)
+	for p in problems/*.toml; do \
+	  if $(BIN)/python -c "import sys; from seatopt.problem import is_sizing; sys.exit(not is_sizing(sys.argv[1]))" $$p; then \
+	    echo "== $$p"; $(BIN)/seatopt report $$p --out reports/$$(basename $$p .toml) --workers 2 || exit 1; \
+	  fi; \
+	done
 
 ## Every benchmark in benchmarks/, each printing JSON.
 bench: $(STAMP)

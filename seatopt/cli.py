@@ -220,6 +220,8 @@ _LAZY_VERBS = {
     "fit-pulse": ("records", "filter a crash record (CFC) and fit the report's pulse model"),
     "charts": ("naca1332", "redraw NACA Report 1332's charts and check its stated numbers"),
     "design-chart": ("design_chart", "the report's seat design method beside the exact answer"),
+    "pareto": ("pareto", "a Pareto front of two quantities (epsilon-constraint), verified"),
+    "report": ("report", "an HTML and Markdown engineering report of a sizing problem"),
     "robust": ("robust", "Monte Carlo: chance of exceeding each limit, uncertain pulse/occupant"),
 }
 

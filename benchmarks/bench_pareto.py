@@ -1,0 +1,89 @@
+"""Benchmark: a 30-point Pareto front of a single-load-case problem, 1 and 2 workers.
+
+The target (issue 6): the front in under 30 s with 2 workers, and at least 1.7 times
+faster with 2 workers than with 1, measured in the same run.  The problem is the shipped
+least-peak problem (Table I transport 80 ft/s, elastic–plastic seat), the front peak g
+against stroke, 30 stroke limits from 0.3 to 1.5 times its 1 ft.  Also measured: the same
+front with every point solved cold (no warm starts), with 2 workers, and how far apart
+the fronts are (largest difference in peak g at the same stroke limit).
+
+Prints one JSON object.  Run: ``.venv/bin/python benchmarks/bench_pareto.py [--points N]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+from seatopt import pareto
+from seatopt.executor import Executor
+from seatopt.problem import build_sizing, load_sizing
+
+PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "min-peak-transport-80.toml"
+
+
+def _run(sizing, spec, workers: int, warm: bool, starts: int, sweep: int) -> dict:
+    t0 = time.perf_counter()
+    with Executor(workers=workers) as ex:
+        front = pareto.pareto(
+            sizing, spec, executor=ex, starts=starts, sweep=sweep, warm=warm, label=""
+        )
+    wall = time.perf_counter() - t0  # pool start-up included: it is part of the user's wait
+    times = [p["record"]["solve_time_s"] for p in front.points if "record" in p]
+    return {
+        "workers": workers,
+        "warm": warm,
+        "wall_s": wall,
+        "counts": front.counts(),
+        "solve_time_sum_s": sum(times),
+        "solve_time_max_s": max(times) if times else None,
+        "peak_g": [p["y"] for p in front.points],
+    }
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--points", type=int, default=30)
+    args = ap.parse_args()
+    problem = load_sizing(PROBLEM)
+    sizing = build_sizing(problem)
+    spec = pareto.front_spec(sizing, "stroke", "peak_g", args.points)
+    opts = problem.options
+    runs = [
+        _run(sizing, spec, 1, True, opts.starts, opts.sweep),
+        _run(sizing, spec, 2, True, opts.starts, opts.sweep),
+        _run(sizing, spec, 2, False, opts.starts, opts.sweep),
+    ]
+    serial, parallel, cold = runs
+
+    def gap(a, b):
+        pairs = [
+            (u, v) for u, v in zip(a["peak_g"], b["peak_g"], strict=True) if None not in (u, v)
+        ]
+        return max(abs(u - v) for u, v in pairs) if pairs else None
+
+    out = {
+        "benchmark": "pareto front, 30 points, single load case",
+        "problem": PROBLEM.name,
+        "points": args.points,
+        "cpus": os.cpu_count(),
+        "runs": [{k: v for k, v in r.items() if k != "peak_g"} for r in runs],
+        "speedup_2_workers": serial["wall_s"] / parallel["wall_s"],
+        "target_wall_2_workers_s": 30.0,
+        "target_speedup": 1.7,
+        "meets_wall_target": parallel["wall_s"] < 30.0,
+        "meets_speedup_target": serial["wall_s"] / parallel["wall_s"] >= 1.7,
+        "max_peak_difference_g_1_vs_2_workers": gap(serial, parallel),
+        "max_peak_difference_g_warm_vs_cold": gap(parallel, cold),
+        "cold_over_warm_wall": cold["wall_s"] / parallel["wall_s"],
+    }
+    print(json.dumps(out, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,288 @@
+"""Pareto fronts: the epsilon-constraint sweep against a closed-form front, marks, schedule,
+Ctrl-C and resume, and the command line."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from seatopt import pareto, pulses
+from seatopt.executor import Checkpoint, Executor
+from seatopt.solve import Axis, LoadCase, Sizing, Var
+
+M = 90.718474
+G = 9.80665
+DV, K = 8.0, 2e7  # velocity step (m/s) and crushable onset stiffness (N/m)
+
+
+def _step_problem(stroke: float = 0.2) -> Sizing:
+    quiet = pulses.Record(np.array([0.0, 1.0]), np.array([0.0, 0.0]))
+    axis = Axis(
+        "vertical",
+        "crushable",
+        {"crush_force": Var(5 * G * M, 40 * G * M)},
+        stroke_limit=stroke,
+        stiffness=K,
+    )
+    return Sizing(
+        axes=(axis,),
+        load_cases=(LoadCase("step", "vertical", quiet, v0=DV),),
+        mass=M,
+        objective="peak_g",
+    )
+
+
+def _least_peak_g(stroke: float) -> float:
+    """Closed form of the front: a velocity step ΔV into a crushable absorber of onset
+    stiffness k stops within S iff ½mΔV² ≤ ½F·F/k + F·(S − F/k), i.e. F²/k − 2SF + mΔV²
+    ≤ 0; the least crush force is the smaller root, and the peak is F/m."""
+    f = (2 * stroke - math.sqrt(4 * stroke**2 - 4 * M * DV**2 / K)) / (2 / K)
+    return f / M / G
+
+
+def test_front_of_a_velocity_step_matches_the_closed_form():
+    """Four stroke limits, one worker: each verified point lies on the closed-form front.
+
+    Tolerance 0.5 %: the solver's verified optimum sits at or above the root by its
+    back-off margin (the exact stroke may not exceed the limit); a warm-started point was
+    measured 0.2 % above it, a cold one 0.02 %.  Never below the root (1e-6 for
+    round-off): no seat beats the closed form.  The points after the first start from
+    their lower neighbour's design (the chain of one worker).
+    """
+    sizing = _step_problem()
+    spec = pareto.front_spec(sizing, "stroke", "peak_g", 4, 0.12, 0.36)
+    front = pareto.pareto(sizing, spec, starts=3, sweep=21)
+    assert [p["index"] for p in front.points] == [0, 1, 2, 3]
+    assert [p["warm_start_from"] for p in front.points] == [None, 0, 1, 2]
+    for p in front.points:
+        exact = _least_peak_g(p["limit"])
+        assert p["mark"] == "front" and p["verified"]
+        assert p["y"] == pytest.approx(exact, rel=5e-3)
+        assert p["y"] >= exact * (1 - 1e-6)
+        assert p["x"] <= p["limit"] * (1 + 1e-9)
+    rows = front.to_csv().splitlines()
+    assert len(rows) == 5 and "vertical.crush_force_N" in rows[0]
+    data = front.to_json()
+    assert data["complete"] and data["points"][2]["record"]["design"]["vertical"]["crush_force"]
+
+
+def test_dominated_and_failed_points_are_marked_not_dropped():
+    """By definition: p is dominated if another verified point is no worse in both
+    coordinates and better in one.  (1, 3) is dominated by (1, 2); (2, 2) by (1, 2) too;
+    (0.5, 4) and (3, 1) are not; a failed point with no design and an unverified one with
+    a better position than all are kept and keep their status as their mark."""
+
+    def pt(x, y, status="optimal"):
+        return {"x": x, "y": y, "status": status}
+
+    points = [
+        pt(1.0, 2.0),
+        pt(1.0, 3.0),
+        pt(2.0, 2.0),
+        pt(0.5, 4.0),
+        pt(3.0, 1.0),
+        pt(None, None, "failed"),
+        pt(0.1, 0.1, "unverified"),
+        pt(1.0, 2.0),  # a twin of the first: neither dominates the other
+    ]
+    pareto.mark_points(points)
+    marks = [p["mark"] for p in points]
+    assert marks == [
+        "front",
+        "dominated",
+        "dominated",
+        "front",
+        "front",
+        "failed",
+        "unverified",
+        "front",
+    ]
+
+
+def test_schedule_starts_each_point_from_a_feasible_verified_neighbour():
+    """Ten points, limits increasing with the index: the lowest point cold; a second
+    worker waits for it (nothing is verified yet); then each free point starts from the
+    highest verified point below it (whose design meets its looser limit); past a failed
+    point (3) the chain goes on from the verified point below the failure."""
+    assert pareto._schedule(10, set(), set(), 0) == (0, None)
+    assert pareto._schedule(10, {0}, set(), 1) is None
+    assert pareto._schedule(10, {0}, {0}, 0) == (1, 0)
+    assert pareto._schedule(10, {0, 1}, {0}, 1) == (2, 0)  # two in flight from 0
+    assert pareto._schedule(10, {0, 1, 2, 3}, {0, 1, 2}, 0) == (4, 2)  # 3 failed
+    assert pareto._schedule(10, set(range(10)), set(range(10)), 0) is None
+    # The lowest points failed and nothing runs: the next one cold.
+    assert pareto._schedule(10, {0, 1}, set(), 0) == (2, None)
+    assert pareto._schedule(10, {0, 1}, {0}, 0, warm=False) == (2, None)
+
+
+def test_a_point_worse_than_one_below_is_repaired_once():
+    """Relaxing a limit cannot raise the least objective: point 2 (worse than point 1)
+    is solved again from point 1; point 3, whose lower neighbour waits for its repair,
+    not yet; a point already repaired, never again."""
+    spec = pareto.front_spec(_step_problem(), "stroke", "peak_g", 4, 0.1, 0.4)
+
+    def pt(y, **kw):
+        return {"x": 0.1, "y": y, "status": "optimal", **kw}
+
+    points = {0: pt(20.0), 1: pt(15.0), 2: pt(15.5), 3: pt(15.6)}
+    assert pareto._repairs(spec, points, set()) == [(2, 1)]
+    assert pareto._repairs(spec, points, {2}) == []
+    points[2] = pt(14.0, repair={"from": 1, "objective": 14.0, "kept": True})
+    assert pareto._repairs(spec, points, set()) == [(3, 2)]
+    points[3]["repair"] = {"from": 2, "objective": 15.6, "kept": False}
+    assert pareto._repairs(spec, points, set()) == []
+
+
+def _fake_record(sizing: Sizing) -> dict:
+    """A point record of the closed-form front (the sweep machinery under test, not the
+    optimiser)."""
+    s = sizing.axes[0].stroke_limit
+    f = _least_peak_g(s) * M * G
+    return {
+        "status": "optimal",
+        "verified": True,
+        "message": "closed form",
+        "objective": {"name": "peak_g", "value": f / M / G, "unit": "g"},
+        "design": {"vertical": {"crush_force": f}},
+        "load_cases": [
+            {"name": "step", "axis": "vertical", "peak_g": f / M / G, "max_stroke_m": s}
+        ],
+        "active": [],
+        "solve_time_s": 0.0,
+        "mass_kg": 0.0,
+    }
+
+
+def test_ctrl_c_keeps_points_done_and_resume_finishes(tmp_path, monkeypatch):
+    """Ctrl-C during the third point: the two done are kept (in the front and in the
+    checkpoint) and ``interrupted`` is set; ``resume`` solves only the rest.  An error in
+    one point is kept with its text and tried again on resume."""
+    calls = []
+
+    def fake(sizing, starts, sweep, start=None):
+        calls.append(sizing.axes[0].stroke_limit)
+        if len(calls) == 3 and not resumed:
+            raise KeyboardInterrupt
+        if len(calls) == 2 and not resumed:
+            raise RuntimeError("solver crashed")
+        return _fake_record(sizing)
+
+    monkeypatch.setattr(pareto, "solve_point", fake)
+    sizing = _step_problem()
+    spec = pareto.front_spec(sizing, "stroke", "peak_g", 5, 0.12, 0.36)
+    ck = Checkpoint(tmp_path / "front.jsonl")
+    resumed = False
+    first = pareto.pareto(sizing, spec, checkpoint=ck)
+    assert first.interrupted
+    assert [p["index"] for p in first.points] == [0, 1]
+    assert first.points[1]["mark"] == "error" and "solver crashed" in first.points[1]["error"]
+    assert len(ck.load()) == 2
+    resumed = True
+    calls.clear()
+    second = pareto.pareto(sizing, spec, checkpoint=ck, resume=True)
+    assert not second.interrupted and second.resumed == 1
+    assert len(calls) == 4  # the error point again, and the three never started
+    assert [p["mark"] for p in second.points] == ["front"] * 5
+
+
+def test_front_spec_rules():
+    """The minimised and the limited quantity follow from the pair; bad names and pairs are
+    refused with the flag named."""
+    sizing = _step_problem()
+    spec = pareto.front_spec(sizing, "stroke", "peak_g", 3, 0.1, 0.3)
+    assert (spec.objective, spec.swept, spec.axes) == ("peak_g", "stroke", ("vertical",))
+    assert spec.limits == pytest.approx((0.1, 0.2, 0.3))
+    spec = pareto.front_spec(sizing, "mass", "peak_g", 3, 100.0, 200.0)
+    assert (spec.objective, spec.swept) == ("mass", "peak_g")
+    assert pareto.front_spec(sizing, "stroke", "mass", 2).limits == pytest.approx((0.06, 0.3))
+    with pytest.raises(ValueError, match="--x: 'speed' is not a quantity"):
+        pareto.front_spec(sizing, "speed", "peak_g", 3)
+    with pytest.raises(ValueError, match="two different quantities"):
+        pareto.front_spec(sizing, "peak_g", "peak_g", 3)
+    with pytest.raises(ValueError, match="--points"):
+        pareto.front_spec(sizing, "stroke", "peak_g", 1)
+    with pytest.raises(ValueError, match="axes"):
+        pareto.front_spec(sizing, "stroke:lateral", "peak_g", 3)
+    with pytest.raises(ValueError, match="no peak limit"):
+        pareto.front_spec(sizing, "mass", "peak_g", 3)
+
+
+def test_variant_sets_the_limit_and_lifts_a_minimised_peak_limit():
+    sizing = _step_problem()
+    axis = sizing.axes[0]
+    import dataclasses
+
+    sizing = dataclasses.replace(sizing, axes=(dataclasses.replace(axis, peak_limit=20 * G),))
+    spec = pareto.front_spec(sizing, "stroke", "peak_g", 3, 0.1, 0.3)
+    v = pareto.variant(sizing, spec, 0.1)
+    assert v.axes[0].stroke_limit == 0.1 and v.axes[0].peak_limit is None
+    spec = pareto.front_spec(sizing, "peak_g", "mass", 3, 15 * G, 25 * G)
+    v = pareto.variant(sizing, spec, 15 * G)
+    assert v.objective == "mass" and v.axes[0].peak_limit == 15 * G
+    assert v.axes[0].stroke_limit == 0.2
+
+
+def test_bad_pareto_table_names_the_file_and_key(tmp_path):
+    from seatopt.problem import ProblemError, build_sizing, load_sizing
+
+    text = open("problems/min-peak-transport-80.toml").read() + "\n[pareto]\npoint = 3\n"
+    path = tmp_path / "p.toml"
+    path.write_text(text)
+    problem = load_sizing(path)
+    with pytest.raises(ProblemError, match=r"p.toml: pareto.point: unknown key"):
+        pareto.settings(problem, build_sizing(problem))
+    path.write_text(text.replace("point = 3", 'range = ["4 in", "20 g"]'))
+    problem = load_sizing(path)
+    with pytest.raises(ProblemError, match=r"pareto.range\[1\].*length"):
+        pareto.settings(problem, build_sizing(problem))
+
+
+@pytest.mark.slow
+def test_two_workers_and_dask_give_the_one_worker_front(tmp_path):
+    """The same front with 2 processes and on a local Dask cluster: the same verified
+    points within 0.5 % (each is the solver's verified optimum, up to its tolerance), with
+    an infeasible point (0.05 m needs 65 g, the box stops at 40 g) kept and marked."""
+    sizing = _step_problem()
+    spec = pareto.front_spec(sizing, "stroke", "peak_g", 5, 0.05, 0.35)
+    one = pareto.pareto(sizing, spec)
+    with Executor(workers=2) as ex:
+        two = pareto.pareto(sizing, spec, executor=ex)
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True) as lc:
+        with Executor(dask=lc.scheduler_address) as ex:
+            dask = pareto.pareto(sizing, spec, executor=ex)
+    for front in (one, two, dask):
+        assert front.points[0]["mark"] in ("infeasible", "unverified", "failed")
+        for p in front.points[1:]:
+            assert p["mark"] == "front"
+            assert p["y"] == pytest.approx(_least_peak_g(p["limit"]), rel=5e-3)
+
+
+@pytest.mark.slow
+def test_cli_pareto_writes_csv_json_png(tmp_path):
+    from seatopt.cli import main
+
+    out = tmp_path / "front"
+    code = main(
+        [
+            "pareto",
+            "problems/min-peak-transport-80.toml",
+            "--x",
+            "stroke",
+            "--y",
+            "peak_g",
+            "--points",
+            "4",
+            "--out",
+            str(out),
+        ]
+    )
+    assert code == 0
+    data = json.loads((out / "pareto.json").read_text())
+    assert data["complete"] and len(data["points"]) == 4
+    assert data["optimum"]["status"] == "optimal"
+    assert (out / "pareto.png").stat().st_size > 10_000
+    assert len((out / "pareto.csv").read_text().splitlines()) == 5
