@@ -493,31 +493,22 @@ def _poly_root(c: list[float], lo: float, hi: float) -> float:
 _SAMPLES = np.linspace(0.0, 1.0, 65)[:, None] ** _DEGREES  # (65, N+1)
 
 
-def _first_crossing(coef: np.ndarray, direction: int, s_end: float) -> float | None:
-    """σ of the first crossing, in ``direction``, of the polynomial with coefficients
-    ``coef`` (lowest first) on [0, s_end] (sampled at 64 intervals, then Newton), or None."""
-    g = _SAMPLES @ (coef * s_end**_DEGREES)
-    lo, hi = g[:-1], g[1:]
-    up = (lo <= 0.0) & (hi >= 0.0) if direction >= 0 else np.zeros(lo.size, dtype=bool)
-    down = (lo >= 0.0) & (hi <= 0.0) if direction <= 0 else np.zeros(lo.size, dtype=bool)
-    hits = np.flatnonzero(up | down)
-    if not hits.size:
-        return None
-    j = int(hits[0])
-    u = _poly_root((coef * s_end**_DEGREES)[::-1].tolist(), j / 64.0, (j + 1) / 64.0)
-    return u * s_end
-
-
-def _step_roots(coef: np.ndarray, which, dirs, s_end: float) -> list:
-    """(σ, i) of the first crossing of each event ``which`` inside a step (σ ∈ [0, s_end]),
-    from the events' Taylor coefficients ``coef`` (N+1, events), in time order."""
-    roots = []
-    for i in which:
-        s_r = _first_crossing(coef[:, i], dirs[i], s_end)
-        if s_r is not None:
-            roots.append((s_r, i))
-    roots.sort()
-    return roots
+def _crossings(coef: np.ndarray, up: np.ndarray, down: np.ndarray, s_end: np.ndarray):
+    """First crossings of polynomials on [0, s_end]: ``coef`` (P, N+1), lowest first; ``up``
+    and ``down`` (P,) say which directions count.  Each is sampled at 64 intervals, then
+    the first interval with a crossing is searched by Newton's method.  Returns (P,) σ, NaN
+    where there is none."""
+    scaled = coef * s_end[:, None] ** _DEGREES
+    g = scaled @ _SAMPLES.T  # (P, 65)
+    lo, hi = g[:, :-1], g[:, 1:]
+    hit = ((lo <= 0.0) & (hi >= 0.0) & up[:, None]) | ((lo >= 0.0) & (hi <= 0.0) & down[:, None])
+    first = np.argmax(hit, axis=1)
+    out = np.full(len(coef), np.nan)
+    for p in np.flatnonzero(hit[np.arange(len(coef)), first]):
+        j = int(first[p])
+        u = _poly_root(scaled[p, ::-1].tolist(), j / 64.0, (j + 1) / 64.0)
+        out[p] = u * s_end[p]
+    return out
 
 
 _NO_TIMES = np.empty(0)
@@ -538,7 +529,8 @@ def _closed_solve(lin: _Linear, t0: float, t1: float, y0, events) -> _Solution:
     evs = np.zeros((len(events), lin.n))
     evs[:, :3] = [ev.row for ev in events]
     evs += np.outer([ev.acc for ev in events], lin.mat[1])
-    dirs = [ev.direction for ev in events]
+    up = np.array([ev.direction >= 0 for ev in events])
+    down = np.array([ev.direction <= 0 for ev in events])
     n_full = max(1, math.ceil((t1 - t0) / h - 1e-9)) - 1
     end = (t1 - t0) / h - n_full  # σ of the last step
     grid, hits, stop, done = [], [], False, 0
@@ -551,17 +543,21 @@ def _closed_solve(lin: _Linear, t0: float, t1: float, y0, events) -> _Solution:
         steps = len(chunk) - 1
         coef = (chunk[:-1] @ lin.by_state).reshape(steps, _ORDER + 1, lin.n) @ evs.T
         spread = np.abs(coef[:, 1:]).sum(axis=1)  # (steps, events)
-        may = np.abs(coef[:, 0]) <= spread
-        for r in np.flatnonzero(may.any(axis=1)):
-            s_end = end if last and r == size else 1.0
-            for s_r, i in _step_roots(coef[r], np.flatnonzero(may[r]), dirs, s_end):
-                hits.append((done + r, s_r, i))
-                if events[i].terminal:
-                    stop = True
+        rows, cols = np.nonzero(np.abs(coef[:, 0]) <= spread)  # steps that may hold a root
+        if rows.size:
+            s_end = np.where(last & (rows == size), end, 1.0)
+            sig = _crossings(coef[rows, :, cols], up[cols], down[cols], s_end)
+            found = ~np.isnan(sig)
+            for r in np.unique(rows[found]):  # steps in time order
+                at_r = found & (rows == r)
+                for s_r, i in sorted(zip(sig[at_r], cols[at_r], strict=True)):
+                    hits.append((done + r, s_r, i))
+                    if events[i].terminal:
+                        stop = True
+                        break
+                if stop:
+                    grid.append(chunk[: r + 1])
                     break
-            if stop:
-                grid.append(chunk[: r + 1])
-                break
         if stop:
             break
         grid.append(chunk[: size + 1] if last else chunk[:size])
@@ -773,7 +769,6 @@ class _Runner:
         return rhs
 
     def _events(self, mode: _Mode, aff: _Affine, post: bool):
-        seat = self.model.seat
         events, kinds = [], []
 
         def linear(row, terminal, direction, bias=0.0):
@@ -792,25 +787,7 @@ class _Runner:
             bias = _tolerance(row, self.state) * (1.0 if mode.signs[i] else -1.0)
             events.append(linear(row, True, -1 if mode.signs[i] else 1, bias))
             kinds.append(("switch", i))
-        if seat.hysteretic and mode.loading:
-            # from a hair above ẋ = 0 (the run's velocity resolution), so that a run at rest
-            # (in the slack or at equilibrium, before a pulse starts) does not unload at once
-            bias = 1e-12 * abs(self.state[1]) + self.v_tol
-            events.append(linear((0.0, 1.0, 0.0), True, -1, bias))
-            kinds.append(("unload", None))
-            if math.isfinite(seat.break_stroke):
-                events.append(linear((1.0, 0.0, -seat.slack - seat.break_stroke), True, 1))
-                kinds.append(("break", None))
-        else:
-            if seat.hysteretic:
-                events.append(linear((1.0, 0.0, -seat.slack - mode.u_m), True, 1))
-                kinds.append(("reload", None))
-            # Stop at every turning point: between two, x is monotonic, so no kink of the
-            # distortion can be crossed twice inside one (possibly long) integrator step.
-            rising = self._rising()
-            bias = (1e-12 * abs(self.state[1]) + self.v_tol) * (1.0 if rising else -1.0)
-            events.append(linear((0.0, 1.0, 0.0), True, -1 if rising else 1, bias))
-            kinds.append(("turn", None))
+        self._motion_events(mode, post, events, kinds)
         fx, fv, _ = aff.force
         if fv != 0.0:  # undamped, F peaks where ẋ = 0: at a turning point or an unloading
 
@@ -821,6 +798,42 @@ class _Runner:
             events.append(_Ev((0.0, fx, 0.0), False, -1, acc=fv, accel=accel))
             kinds.append(("force max", None))
         return events, kinds
+
+    def _motion_events(self, mode: _Mode, post: bool, events: list, kinds: list) -> None:
+        """Unloading, break, reloading and turning-point events of the mode."""
+        seat = self.model.seat
+        # In closed form every crossing inside a step is found (see _closed_solve), so a
+        # turning point need not end the mode: it is only recorded (an undamped seat's
+        # force peaks there), except after the pulse, where the first maximum of the
+        # distortion sets the end of the run.  On the elastic branch of a hysteretic law
+        # the unloading line is the loading line, so unloading there changes nothing.
+        free = self.form is not None and not post
+        loading = seat.hysteretic and mode.loading
+        elastic = not any(mode.signs[: self.model.n_backbone])
+        if loading and not (free and elastic):
+            # from a hair above ẋ = 0 (the run's velocity resolution), so that a run at rest
+            # (in the slack or at equilibrium, before a pulse starts) does not unload at once
+            bias = 1e-12 * abs(self.state[1]) + self.v_tol
+            events.append(_Ev((0.0, 1.0, bias), True, -1))
+            kinds.append(("unload", None))
+        if loading and math.isfinite(seat.break_stroke):
+            events.append(_Ev((1.0, 0.0, -seat.slack - seat.break_stroke), True, 1))
+            kinds.append(("break", None))
+        if loading and not (free and elastic):
+            return
+        if seat.hysteretic and not mode.loading:
+            events.append(_Ev((1.0, 0.0, -seat.slack - mode.u_m), True, 1))
+            kinds.append(("reload", None))
+        if free:
+            events.append(_Ev((0.0, 1.0, 0.0), False, 0))
+            kinds.append(("turn", None))
+            return
+        # Stop at every turning point: between two, x is monotonic, so no kink of the
+        # distortion can be crossed twice inside one (possibly long) integrator step.
+        rising = self._rising()
+        bias = (1e-12 * abs(self.state[1]) + self.v_tol) * (1.0 if rising else -1.0)
+        events.append(_Ev((0.0, 1.0, bias), True, -1 if rising else 1))
+        kinds.append(("turn", None))
 
     def _rising(self) -> bool:
         """Whether the distortion grows from the current state (ẋ > 0, or ẍ > 0 at ẋ = 0)."""
@@ -916,8 +929,8 @@ class _Runner:
             sol = self._solve(aff, t0, t1, events, max_step, True)  # to find the crossing
         self.state = state0
         piece = _Piece(sol.t, sol.y, mode.copy(), aff, sol.sol)
-        for (kind, _), te, ye in zip(kinds, sol.t_events, sol.y_events, strict=True):
-            if kind == "force max" and te.size:
+        for ev, te, ye in zip(events, sol.t_events, sol.y_events, strict=True):
+            if not ev.terminal and te.size:  # force maxima, turning points
                 piece.extra_t += list(te)
                 piece.extra_y += list(ye)
         self.pieces.append(piece)
