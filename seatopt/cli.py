@@ -113,6 +113,7 @@ def _result_json(result) -> dict:
         "solve_time_s",
         "nlp",
         "active",
+        "diagnosis",
         "message",
     )
     return {k: result.get(k) for k in keys}
@@ -164,7 +165,24 @@ def _print_solution(title: str, sizing, result) -> None:
             f"  active            {a['constraint']} ({a['axis']}): relaxing it is worth "
             f"{worth} (multiplier {a['multiplier']:.4g})"
         )
+    _print_diagnosis(result.get("diagnosis"))
     print(f"  solve time        {result.solve_time_s:.2f} s")
+
+
+def _print_diagnosis(diagnosis: dict | None) -> None:
+    if not diagnosis:
+        return
+    for v in diagnosis["violated"]:
+        what = f"{v['constraint']} ({v['axis']}, {v['load_case']})"
+        if v["unit"] == "m":
+            by = f": {v['value'] * 1e3:.1f} mm against {v['limit'] * 1e3:.1f} mm"
+        elif v["unit"] == "g":
+            by = f": {v['value']:.2f} g against {v['limit']:.2f} g"
+        else:
+            by = ""
+        print(f"  violated          {what}{by}")
+    for lim in diagnosis["physical_limit"]:
+        print(f"  physical limit    {lim['load_case']}: {lim['text']}")
 
 
 def _solution_plots(sizing, result, out: Path) -> list[str]:
@@ -220,9 +238,9 @@ _LAZY_VERBS = {
     "fit-pulse": ("records", "filter a crash record (CFC) and fit the report's pulse model"),
     "charts": ("naca1332", "redraw NACA Report 1332's charts and check its stated numbers"),
     "design-chart": ("design_chart", "the report's seat design method beside the exact answer"),
+    "robust": ("robust", "Monte Carlo: chance of exceeding each limit, uncertain pulse/occupant"),
     "pareto": ("pareto", "a Pareto front of two quantities (epsilon-constraint), verified"),
     "report": ("report", "an HTML and Markdown engineering report of a sizing problem"),
-    "robust": ("robust", "Monte Carlo: chance of exceeding each limit, uncertain pulse/occupant"),
 }
 
 

@@ -437,7 +437,7 @@ class _NLP:
                 "ipopt.sb": "yes",  # no banner
                 "print_time": 0,
                 "ipopt.tol": 1e-8,
-                "ipopt.max_iter": 1500,
+                "ipopt.max_iter": 600,
                 **(_WARM if kind == "warm" else {"ipopt.mu_strategy": "adaptive"}),
                 **self._options,
             }
@@ -688,7 +688,24 @@ def solve(
         if not screened:
             return _failed(problem, "no design in the box could be simulated", t_start)
         first = screened.pop(0)
-    best = _from_start(problem, free, first[2], first[3], sweep, max_rounds, verbose)
+    if first[0] > 1e-9 and any(a.peak_limit is not None for a in problem.axes):
+        # Not even the best screened design holds: before any NLP, ask the physical limit
+        # (two LPs per load case) whether any seat at all could meet the tolerances.
+        diagnosis = _diagnosis(problem, first[3])
+        if diagnosis["no_seat_can"]:
+            cand = _unsolved(problem, free, first, "no seat can meet the tolerance")
+            return _result(problem, free, cand, t_start, 0, diagnosis)
+    best = _from_start(problem, free, first[2], first[3], sweep, max_rounds, verbose, None, False)
+    if best is None or best["stats"]["return_status"] not in _CONVERGED:
+        # IPOPT's warm start failed: before the costly cold continuation, ask the physical
+        # limit (two LPs) whether any seat at all could meet the tolerances.
+        if best is not None and best["violation"] > 1e-9:
+            diagnosis = _diagnosis(problem, best["exact"])
+            if diagnosis["no_seat_can"]:
+                return _result(problem, free, best, t_start, 1, diagnosis)
+        cold = _from_start(problem, free, first[2], first[3], sweep, max_rounds, verbose)
+        if cold is not None and (best is None or _better(cold, best)):
+            best = cold
     tried = [first[2]] + ([] if best is None else [best["s"]])
     probes = 0
     for violation, _, s0, exact0 in screened:
@@ -714,6 +731,24 @@ def solve(
     return _result(problem, free, best, t_start, 1 + probes)
 
 
+def _unsolved(problem: Sizing, free: list[_Free], row, why: str) -> dict:
+    """A candidate from an exactly simulated design that no NLP was solved for."""
+    violation, objective, s, exact = row
+    stats = {"return_status": why, "iter_count": 0, "f": math.nan, "lam_g": np.zeros(0)}
+    return dict(
+        s=s,
+        values=_values(problem, free, s),
+        exact=exact,
+        stats=stats,
+        nlp=None,
+        nlp_stroke=math.nan,
+        nlp_peak=math.nan,
+        objective=objective,
+        violation=violation,
+        verified=False,
+    )
+
+
 _NEAR = 0.1  # scaled distance below which two starts are taken to lie in one basin
 _PROBE = {"ipopt.max_iter": 120}  # a probe that needs more is not converging to anything good
 
@@ -737,15 +772,18 @@ def _exact_row(problem: Sizing, free: list[_Free], s: np.ndarray, sweep: int):
     return (_violation(problem, exact), _objective_value(problem, values, exact), s, exact)
 
 
-def _from_start(problem, free, s0, exact0, sweep, max_rounds, verbose, options=None):
-    """One start: solve, verify, exchange timings and back off until verified."""
+def _from_start(
+    problem, free, s0, exact0, sweep, max_rounds, verbose, options=None, fallback=True
+):
+    """One start: solve, verify, exchange timings and back off until verified.  Without
+    ``fallback`` IPOPT only gets its warm start (see :meth:`_NLP.solve`)."""
     backoff: dict = {}
     extra: list = []
     scens = _scenarios(problem, exact0)
     best = None
     for _ in range(max_rounds):
         nlp = _NLP(problem, free, scens, backoff, options)
-        w, stats = nlp.solve(nlp.guess(s0), fallback=options is None)
+        w, stats = nlp.solve(nlp.guess(s0), fallback=fallback and options is None)
         s = np.clip(w[: len(free)], 0.0, 1.0)
         values = _values(problem, free, s)
         exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
@@ -772,9 +810,13 @@ def _from_start(problem, free, s0, exact0, sweep, max_rounds, verbose, options=N
         if best is None or _better(cand, best):
             best = cand
         short = _horizon_short(scens, exact)
+        if stats["return_status"] not in _CONVERGED and not short:
+            break  # neither a new timing nor a back-off helps a problem IPOPT cannot solve
         changed = _exchange(problem, scens, exact, extra)
-        if not short:  # an exceeded limit is the smooth model's error, not the horizon's
-            changed |= _back_off(problem, exact, backoff)
+        if not (short or changed):
+            # Only with every worst timing seen and the horizon long enough is an exceeded
+            # limit the smooth model's error, which backing off corrects.
+            changed = _back_off(problem, exact, backoff)
         if not (changed or short):
             break
         scens = _scenarios(problem, exact, extra)
@@ -862,14 +904,16 @@ def _failed(problem: Sizing, why: str, t_start: float) -> SizingResult:
     )
 
 
-def _result(problem: Sizing, free, cand, t_start: float, starts: int) -> SizingResult:
+def _result(
+    problem: Sizing, free, cand, t_start: float, starts: int, diagnosis: dict | None = None
+) -> SizingResult:
     exact, values = cand["exact"], cand["values"]
     status = "optimal" if cand["verified"] else "unverified"
-    if cand["violation"] > 1e-9 and cand["stats"]["return_status"] in (
-        "Infeasible_Problem_Detected",
-        "Restoration_Failed",
-    ):
-        status = "infeasible"
+    if cand["violation"] > 1e-9:
+        diagnosis = diagnosis or _diagnosis(problem, exact)
+        ipopt_says = cand["stats"]["return_status"] in _INFEASIBLE
+        if ipopt_says or diagnosis["no_seat_can"]:
+            status = "infeasible"
     unit = "g" if problem.objective == "peak_g" else "kg"
     cases = []
     for case, e in zip(problem.load_cases, exact, strict=True):
@@ -898,17 +942,72 @@ def _result(problem: Sizing, free, cand, t_start: float, starts: int) -> SizingR
         objective={"name": problem.objective, "value": cand["objective"], "unit": unit},
         design=design,
         load_cases=cases,
-        nlp={
+        nlp=None
+        if cand["nlp"] is None
+        else {
             "objective": cand["stats"]["f"] * (10.0 if problem.objective == "peak_g" else 1.0),
             "peak_g": cand["nlp_peak"] / problem.g,
             "max_stroke_m": cand["nlp_stroke"],
             "iterations": cand["stats"]["iter_count"],
         },
-        active=_active(problem, cand),
+        active=[] if cand["nlp"] is None else _active(problem, cand),
         violation=cand["violation"],
+        diagnosis=diagnosis,
         starts=starts,
         solve_time_s=time.perf_counter() - t_start,
     )
+
+
+_INFEASIBLE = ("Infeasible_Problem_Detected", "Restoration_Failed")
+
+
+def _diagnosis(problem: Sizing, exact: list[_Exact]) -> dict:
+    """What the best design found violates (exact figures, by how much) and whether any
+    seat at all could meet each tolerance with its stroke: the limiting-performance bound
+    (:func:`seatopt.bounds.check_feasible`, a lower bound valid for every seat, passive or
+    active) of each load case whose axis has a peak tolerance.  For a pulse family the
+    bound is taken at the pulse's own secondary timing: one member that no seat survives
+    is enough to prove the family impossible."""
+    from .bounds import check_feasible
+
+    violated, limits = [], []
+    for case, e in zip(problem.load_cases, exact, strict=True):
+        axis = problem.axis(case.axis)
+        where = {"load_case": case.name, "axis": axis.name}
+        if e.stroke > axis.stroke_limit:
+            violated.append(
+                {"constraint": "stroke", **where, "value": e.stroke, "limit": axis.stroke_limit,
+                 "excess": e.stroke - axis.stroke_limit, "unit": "m"}
+            )  # fmt: skip
+        if axis.peak_limit is not None and e.peak > axis.peak_limit:
+            violated.append(
+                {"constraint": "peak limit", **where, "value": e.peak / problem.g,
+                 "limit": axis.peak_limit / problem.g,
+                 "excess": (e.peak - axis.peak_limit) / problem.g, "unit": "g"}
+            )  # fmt: skip
+        for kind, hit in (("no break", e.broke), ("no bottoming", e.bottomed)):
+            if hit:
+                violated.append({"constraint": kind, **where, "unit": None})
+        if axis.peak_limit is not None:
+            verdict = check_feasible(
+                case.pulse,
+                axis.stroke_limit,
+                axis.peak_limit / problem.g,
+                g=problem.g,
+                mass=problem.mass,
+                weight=case.weight,
+                v0=case.v0,
+            )
+            limits.append(
+                {**where, "no_seat_can": not verdict.feasible,
+                 "least_peak_g": verdict.least_peak_g, "least_stroke_m": verdict.least_stroke,
+                 "text": str(verdict)}
+            )  # fmt: skip
+    return {
+        "violated": violated,
+        "physical_limit": limits,
+        "no_seat_can": any(x["no_seat_can"] for x in limits),
+    }
 
 
 def _active(problem: Sizing, cand) -> list[dict]:
