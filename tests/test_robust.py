@@ -227,8 +227,10 @@ def test_mass_only_probability_against_the_threshold_mass(sizing):
     assert m_star > 200 * LB
 
 
-def test_samples_independent_of_worker_count(sizing):
-    """The same samples (inputs and outputs) in this process and in two worker processes."""
+def test_samples_independent_of_worker_count(sizing, tmp_path, capsys):
+    """The same samples (inputs and outputs) in this process, in two worker processes and,
+    through the CLI's --dask, on a Dask LocalCluster."""
+    distributed = pytest.importorskip("distributed")
     model = robust_model({"samples": 10, "seed": 5})
     serial = robust_study(sizing, DESIGN, model)
     with Executor(workers=2) as ex:
@@ -236,6 +238,15 @@ def test_samples_independent_of_worker_count(sizing):
     assert serial.outputs == parallel.outputs
     assert serial.csv() == parallel.csv()
     assert serial.summary["load_cases"] == parallel.summary["load_cases"]
+    design = str(_write_design(tmp_path))
+    argv = ["robust", PROBLEM, "--samples", "10", "--seed", "5", "--design", design, "--json"]
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=False, dashboard_address=None
+    ) as cluster:
+        assert main([*argv, "--dask", cluster.scheduler_address]) == 0
+    on_dask = json.loads(capsys.readouterr().out)
+    assert on_dask["load_cases"] == serial.summary["load_cases"]
+    assert on_dask["executor"].startswith("Executor(dask ")
 
 
 def _write_design(tmp_path: Path, design=DESIGN) -> Path:
