@@ -5,9 +5,9 @@ plateau = strength, 1 ft of stroke, Table I transport 80 ft/s) as ``seatopt solv
 it, written here literally so that the benchmark times the study, not the solver.  The
 uncertainty model is the default of docs/sweeps.md.  Target: 2000 samples in under 60 s.
 
-Prints JSON: wall time per executor, samples per second, the probability of exceeding the
-stroke limit (the same in every run: the samples do not depend on the worker count), and
-whether each run met the target.
+Prints JSON: wall time per executor, samples per second, this process's CPU time, the
+probability of exceeding the stroke limit (the same in every run: the samples do not depend
+on the worker count), and whether each run met the target.
 """
 
 from __future__ import annotations
@@ -31,15 +31,18 @@ def run(samples: int = SAMPLES, workers: tuple[int, ...] = (1, 2)) -> dict:
     model = robust_model(None)
     runs = {}
     for n in workers:
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         with Executor(workers=n) as ex:  # pool start-up is part of the time
             res = robust_study(sizing, DESIGN, model, samples=samples, seed=1, executor=ex)
-        wall = time.perf_counter() - t0
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
         (lc,) = res.summary["load_cases"]
         stroke = next(x for x in lc["limits"] if x["limit"] == "stroke")
         runs[f"workers={n}"] = {
             "wall_s": wall,
             "samples_per_s": samples / wall,
+            # CPU of this process: with workers=1 all the work, a measure that other jobs
+            # on the machine do not inflate; with workers it is the dispatching alone.
+            "cpu_s_this_process": cpu,
             "completed": res.summary["completed"],
             "p_stroke_exceeded": stroke["probability"],
             "ci95": stroke["ci95"],

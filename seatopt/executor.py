@@ -498,6 +498,9 @@ def _process_pool(workers: int, preload: tuple[str, ...]):
     return ProcessPoolExecutor(workers, mp_context=ctx, initializer=_worker_init)
 
 
+_DASK_TIMEOUT = 30.0  # s to reach a scheduler before giving up
+
+
 def _dask_client(address: str):
     try:
         from distributed import Client
@@ -506,7 +509,7 @@ def _dask_client(address: str):
             "executor: --dask needs the 'distributed' package: pip install 'seatopt[cluster]'"
         ) from None
     try:
-        return Client(address, timeout=30)
+        return Client(address, timeout=_DASK_TIMEOUT)
     except (OSError, TimeoutError) as exc:
         raise RuntimeError(
             f"executor: cannot reach the Dask scheduler at {address!r} ({exc})"

@@ -673,16 +673,20 @@ def _load_design(path: str, sizing) -> dict:
         if not isinstance(params, dict):
             raise ProblemError(f"{p}: design.{axis.name}: missing (the problem has this axis)")
         for key, value in params.items():
-            if not (isinstance(value, int | float) and math.isfinite(value)):
+            number = isinstance(value, int | float) and not isinstance(value, bool)
+            if not (number and math.isfinite(value)):
                 raise ProblemError(
                     f"{p}: design.{axis.name}.{key}: must be a finite number, got {value!r}"
                 )
         try:
             axis.seat(params, sizing.mass, 1e-4)
-        except (KeyError, ValueError, TypeError) as exc:
+        except KeyError as exc:
             raise ProblemError(
-                f"{p}: design.{axis.name}: not a {axis.law} seat of this problem ({exc})"
+                f"{p}: design.{axis.name}.{exc.args[0]}: missing (a parameter of the "
+                f"{axis.law} seat)"
             ) from None
+        except (ValueError, TypeError) as exc:
+            raise ProblemError(f"{p}: design.{axis.name}: {exc}") from None
     return design
 
 
@@ -712,7 +716,11 @@ def _cmd_robust(args: argparse.Namespace) -> int:
     out = Path(args.out) if args.out else None
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
-    with executor_from_args(args) as ex:
+    try:
+        executor = executor_from_args(args)
+    except RuntimeError as exc:  # no distributed package, or no scheduler at the address
+        raise SystemExit(f"seatopt robust: {exc}") from None
+    with executor as ex:
         result = robust_study(
             sizing,
             design,

@@ -344,7 +344,7 @@ def test_bad_robust_table_in_a_sizing_file(tmp_path, capsys):
         ('{"design": {"vertical": {}}}', "design.longitudinal: missing"),
         (
             '{"design": {"longitudinal": {"strength": 1.0e4}}}',
-            "design.longitudinal: not a elastic-plastic seat of this problem",
+            "design.longitudinal.natural_frequency: missing (a parameter of the elastic-plastic",
         ),
         (
             '{"design": {"longitudinal": {"strength": "13 kN", "natural_frequency": 29}}}',
@@ -357,6 +357,17 @@ def test_bad_design_file(tmp_path, capsys, content, message):
     path.write_text(content)
     assert main(["robust", PROBLEM, "--samples", "3", "--design", str(path)]) == 2
     assert message in capsys.readouterr().err
+
+
+def test_unreachable_dask_scheduler(tmp_path, monkeypatch):
+    """A scheduler that cannot be reached is a one-line error, not a traceback."""
+    pytest.importorskip("distributed")
+    import seatopt.executor as executor
+
+    monkeypatch.setattr(executor, "_DASK_TIMEOUT", 1.0)
+    argv = ["robust", PROBLEM, "--dask", "tcp://127.0.0.1:9"]  # discard port: nobody listens
+    with pytest.raises(SystemExit, match="cannot reach the Dask scheduler at 'tcp://127.0.0.1:9'"):
+        main([*argv, "--design", str(_write_design(tmp_path))])
 
 
 def test_resume_needs_an_output_folder(tmp_path):
