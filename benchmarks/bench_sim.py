@@ -1,8 +1,12 @@
 """Benchmark: one exact simulation of an elastic–plastic seat through a Table I pulse.
 
-Prints JSON: best and median wall time of ``seatopt.simulate`` over repeated runs for each
-of the eight Table I first-deceleration pulses, with the seat of the report's worked example
-(28 g, 11.5 cps, flat plateau, 1 ft break stroke, 200 lb).  Target: under 20 ms.
+Prints JSON: for each of the eight Table I first-deceleration pulses, with the seat of the
+report's worked example (28 g, 11.5 cps, flat plateau, 1 ft break stroke, 200 lb), the best
+and median wall time of ``seatopt.simulate`` (closed-form propagation, the default) and of
+the same simulation integrated numerically (``method="dop853"``, the earlier simulator),
+measured in the same run, interleaved so that both see the same machine load; whether each
+median meets the 20 ms target; and how far the two answers differ (peak, stroke, event
+times), which is the accuracy check of the fast path.
 """
 
 from __future__ import annotations
@@ -15,6 +19,7 @@ from seatopt import pulses, seats, simulate
 
 MASS = 90.718474
 G = 9.80665
+TARGET_MS = 20.0
 
 
 def _seat() -> seats.ElasticPlastic:
@@ -23,34 +28,62 @@ def _seat() -> seats.ElasticPlastic:
     return seats.ElasticPlastic(k=k, strength=f_d, plateau=f_d, break_at=0.3048)
 
 
-def run(repeats: int = 30) -> dict:
+def _timed(seat, pulse, method: str) -> tuple[float, object]:
+    t0 = time.perf_counter()
+    tr = simulate(seat, pulse, mass=MASS, method=method)
+    return time.perf_counter() - t0, tr
+
+
+def _case(seat, pulse, repeats: int, numerical_repeats: int) -> dict:
+    simulate(seat, pulse, mass=MASS)  # warm caches (composite peak, imports)
+    fast, slow = [], []
+    for i in range(repeats):
+        dt, tr = _timed(seat, pulse, "auto")
+        fast.append(dt)
+        if i < numerical_repeats:
+            dt, ref = _timed(seat, pulse, "dop853")
+            slow.append(dt)
+    kinds_match = [e.kind for e in tr.events] == [e.kind for e in ref.events]
+    median = 1e3 * statistics.median(fast)
+    return {
+        "median_ms": median,
+        "best_ms": 1e3 * min(fast),
+        "numerical_median_ms": 1e3 * statistics.median(slow),
+        "numerical_best_ms": 1e3 * min(slow),
+        "speed_up": statistics.median(slow) / statistics.median(fast),
+        "meets_target": median < TARGET_MS,
+        "peak_g": tr.peak_g,
+        "max_stroke_m": tr.max_stroke,
+        "broke": tr.broke,
+        "energy_residual": tr.energy_residual(),
+        "peak_rel_diff_vs_numerical": abs(tr.peak - ref.peak) / ref.peak,
+        "stroke_rel_diff_vs_numerical": abs(tr.max_stroke - ref.max_stroke) / ref.max_stroke,
+        "events_match_numerical": kinds_match,
+        "event_time_max_diff_s": (
+            max(abs(a.t - b.t) for a, b in zip(tr.events, ref.events, strict=True))
+            if kinds_match and tr.events
+            else None
+        ),
+    }
+
+
+def run(repeats: int = 40, numerical_repeats: int = 10) -> dict:
     seat = _seat()
     cases = {}
     for cat in ("transport", "cargo"):
         for dv in (50, 80, 130, 180):
-            pulse = pulses.table_i(cat, dv)
-            simulate(seat, pulse, mass=MASS)  # warm caches (composite peak, imports)
-            times = []
-            for _ in range(repeats):
-                t0 = time.perf_counter()
-                tr = simulate(seat, pulse, mass=MASS)
-                times.append(time.perf_counter() - t0)
-            cases[f"{cat}-{dv}"] = {
-                "best_ms": 1e3 * min(times),
-                "median_ms": 1e3 * statistics.median(times),
-                "peak_g": tr.peak_g,
-                "max_stroke_m": tr.max_stroke,
-                "broke": tr.broke,
-                "energy_residual": tr.energy_residual(),
-            }
+            cases[f"{cat}-{dv}"] = _case(seat, pulses.table_i(cat, dv), repeats, numerical_repeats)
     medians = [c["median_ms"] for c in cases.values()]
     return {
         "benchmark": "exact simulation, elastic-plastic seat, Table I pulses",
         "seat": "28 g, 11.5 Hz, plateau = strength, break at 1 ft, 200 lb occupant",
         "repeats": repeats,
+        "numerical_repeats": numerical_repeats,
         "median_of_medians_ms": statistics.median(medians),
         "worst_median_ms": max(medians),
-        "target_ms": 20.0,
+        "numerical_worst_median_ms": max(c["numerical_median_ms"] for c in cases.values()),
+        "target_ms": TARGET_MS,
+        "target_met": all(c["meets_target"] for c in cases.values()),
         "cases": cases,
     }
 

@@ -427,13 +427,14 @@ class _Linear:
 
     def points(self, z: np.ndarray, sigma: np.ndarray) -> np.ndarray:
         """x, ẋ and the gains of W and D_v at fractions ``sigma`` (K,) of steps from states
-        ``z`` (K, n): (K, 4)."""
-        k = len(z)
-        coef = (z @ self.series).reshape(k, 4, _ORDER + 1)
-        xv = np.matmul(coef[:, :2], (sigma[:, None] ** _DEGREES)[:, :, None])[:, :, 0]
+        ``z`` (K, n): (4, K)."""
+        coef = (z @ self.series).reshape(len(z), 4, _ORDER + 1)
+        out = np.empty((4, len(z)))
+        out[:2] = np.einsum("krn,kn->rk", coef[:, :2], sigma[:, None] ** _DEGREES)
         weights = sigma[:, None, None] ** (_HANKEL + 1) * _INV_HANKEL  # ∫₀^σ s^(n+m) ds
-        gain = np.matmul(np.matmul(coef[:, 1:2], weights), coef[:, 2:].transpose(0, 2, 1))
-        return np.concatenate([xv, self.h * gain[:, 0]], axis=1)
+        out[2:] = np.einsum("kn,knm,krm->rk", coef[:, 1], weights, coef[:, 2:])
+        out[2:] *= self.h
+        return out
 
 
 class _ClosedDense:
@@ -447,7 +448,7 @@ class _ClosedDense:
         tt = np.atleast_1d(np.asarray(t, dtype=float))
         k = np.clip(np.searchsorted(self.t, tt, side="right") - 1, 0, self.t.size - 2)
         sigma = (tt - self.t[k]) / self.lin.h
-        y = self.lin.points(self.z[k], sigma).T
+        y = self.lin.points(self.z[k], sigma)
         y[2] += self.w[k]
         y[3] += self.d[k]
         return y[:, 0] if scalar else y
@@ -536,31 +537,30 @@ def _closed_solve(lin: _Linear, t0: float, t1: float, y0, events) -> _Solution:
     grid, hits, stop, done = [], [], False, 0
     while True:
         size = min(_CHUNK if done else _FIRST_CHUNK, n_full - done)
-        chunk = lin.powers(size) @ z  # z, Φz, …, Φ^size z
-        last = done + size == n_full
-        if last:  # and the last step, to t1
-            chunk = np.concatenate([chunk, lin.at(chunk[-1], end)[None]])
-        steps = len(chunk) - 1
-        coef = (chunk[:-1] @ lin.by_state).reshape(steps, _ORDER + 1, lin.n) @ evs.T
-        spread = np.abs(coef[:, 1:]).sum(axis=1)  # (steps, events)
+        chunk = lin.powers(size) @ z  # z, Φz, …, Φ^size z: the starts of the steps
+        last = done + size == n_full  # then the chunk's last step is the one to t1
+        starts = chunk if last else chunk[:size]
+        series = (starts @ lin.by_state).reshape(len(starts), _ORDER + 1, lin.n)
+        coef = series @ evs.T  # (steps, N+1, events): the events' Taylor coefficients
+        spread = np.abs(coef[:, 1:]).sum(axis=1)
         rows, cols = np.nonzero(np.abs(coef[:, 0]) <= spread)  # steps that may hold a root
         if rows.size:
             s_end = np.where(last & (rows == size), end, 1.0)
             sig = _crossings(coef[rows, :, cols], up[cols], down[cols], s_end)
-            found = ~np.isnan(sig)
-            for r in np.unique(rows[found]):  # steps in time order
-                at_r = found & (rows == r)
-                for s_r, i in sorted(zip(sig[at_r], cols[at_r], strict=True)):
-                    hits.append((done + r, s_r, i))
-                    if events[i].terminal:
-                        stop = True
-                        break
-                if stop:
-                    grid.append(chunk[: r + 1])
+            found = sorted(
+                (r, s_r, i)
+                for r, s_r, i in zip(rows.tolist(), sig.tolist(), cols.tolist(), strict=True)
+                if s_r == s_r  # not NaN
+            )  # in time order
+            for r, s_r, i in found:
+                hits.append((done + r, s_r, i))
+                if events[i].terminal:
+                    stop = True
+                    grid.append(starts[: r + 1])
                     break
         if stop:
             break
-        grid.append(chunk[: size + 1] if last else chunk[:size])
+        grid.append(starts)
         if last:
             hits.append((n_full, end, -1))  # the end of the run, at t1
             break
@@ -571,23 +571,25 @@ def _closed_solve(lin: _Linear, t0: float, t1: float, y0, events) -> _Solution:
 def _closed_solution(lin: _Linear, t0, t1, grid, hits, y0, n_events, stop) -> _Solution:
     """Assemble :func:`_closed_solve`'s run: the states at the whole steps ``grid`` (from
     t0 on), and the points ``hits`` (step, σ, event; the last one ends the run)."""
+    k = len(grid)
+    y = np.empty((4, k + 1))
+    y[:2, :k] = grid[:, :2].T
+    y[2:, 0] = y0[2:4]
     gains = np.einsum("ki,rij,kj->rk", grid[:-1], lin.full, grid[:-1])
-    energies = np.zeros((2, len(grid)))
-    np.cumsum(gains, axis=1, out=energies[:, 1:])
-    energies += np.reshape(y0[2:4], (2, 1))
-    step = np.array([hit[0] for hit in hits])
-    sigma = np.array([hit[1] for hit in hits])
-    y_hit = lin.points(grid[step], sigma).T
-    y_hit[2:] += energies[:, step]
-    t_hit = t0 + lin.h * (step + sigma)
-    t = np.append(t0 + lin.h * np.arange(len(grid)), t_hit[-1] if stop else t1)
-    y = np.concatenate([grid[:, :2].T, energies], axis=0)
-    y = np.concatenate([y, y_hit[:, -1:]], axis=1)
+    np.cumsum(gains, axis=1, out=y[2:, 1:k])
+    y[2:, 1:k] += y[2:, :1]
+    step, sigma, which = (list(c) for c in zip(*hits, strict=True))
+    y_hit = lin.points(grid[step], np.array(sigma))
+    y_hit[2:] += y[2:, step]
+    y[:, k] = y_hit[:, -1]
+    t_hit = [t0 + lin.h * (j + s) for j, s in zip(step, sigma, strict=True)]
+    t = t0 + lin.h * np.arange(k + 1.0)
+    t[k] = t_hit[-1] if stop else t1
     t_ev, y_ev = [_NO_TIMES] * n_events, [_NO_STATES] * n_events
-    for i in {hit[2] for hit in hits if hit[2] >= 0}:
-        k = [j for j, hit in enumerate(hits) if hit[2] == i]
-        t_ev[i], y_ev[i] = t_hit[k], y_hit[:, k].T
-    dense = _ClosedDense(lin, t, grid, energies[0], energies[1])
+    for i in set(which) - {-1}:
+        idx = [j for j, w in enumerate(which) if w == i]
+        t_ev[i], y_ev[i] = np.array([t_hit[j] for j in idx]), y_hit[:, idx].T
+    dense = _ClosedDense(lin, t, grid, y[2, :k], y[3, :k])
     return _Solution(t, y, t_ev, y_ev, 1 if stop else 0, dense)
 
 
@@ -1080,45 +1082,59 @@ class _Runner:
 
     # -- assembling the result -----------------------------------------------------------
 
+    def _samples(self, dt: float | None):
+        """Times and states of the output, and the piece each sample belongs to."""
+        pieces = self.pieces
+        if dt is None:  # the pieces' own points and their extra points, piece by piece
+            parts_t = [p.t for p in pieces] + [np.asarray(p.extra_t, float) for p in pieces]
+            parts_y = [p.y for p in pieces]
+            parts_y += [np.asarray(p.extra_y, float).reshape(-1, 4).T for p in pieces]
+        else:
+            parts_t, parts_y = [], []
+            for p in pieces:
+                tt, yy = self._dense_samples(p, dt)
+                parts_t.append(tt)
+                parts_y.append(yy)
+        sizes = [len(t) for t in parts_t]
+        owner = np.repeat(np.arange(len(sizes)) % len(pieces), sizes)
+        t, y = np.concatenate(parts_t), np.concatenate(parts_y, axis=1)
+        order = np.lexsort((t, owner))
+        return t[order], y[:, order], owner[order]
+
+    @staticmethod
+    def _dense_samples(p: _Piece, dt: float):
+        """A piece on the uniform grid of spacing ``dt`` plus its own and extra points."""
+        t0, t1 = p.t[0], p.t[-1]
+        grid = np.arange(math.ceil(t0 / dt) * dt, t1, dt) if t1 > t0 else np.empty(0)
+        tt = np.unique(np.concatenate([grid, p.t, np.asarray(p.extra_t)]))
+        if grid.size and p.dense is not None:
+            yy = p.dense(tt)
+            if p.extra_t:  # events are exact roots: keep their states
+                idx = np.searchsorted(tt, p.extra_t)
+                yy[:, idx] = np.asarray(p.extra_y).T
+            return tt, yy
+        tt = np.concatenate([p.t, np.asarray(p.extra_t, dtype=float)])
+        yy = np.column_stack([p.y] + [np.asarray(y)[:, None] for y in p.extra_y])
+        order = np.argsort(tt, kind="stable")
+        return tt[order], yy[:, order]
+
     def trajectory(self, g: float, dt_out: float | None) -> Trajectory:
         model, seat = self.model, self.model.seat
-        dt = dt_out
-        cols = {k: [] for k in ("t", "x", "v", "w", "d", "f", "e", "um", "fm")}
-        for p in self.pieces:
-            t0, t1 = p.t[0], p.t[-1]
-            if dt is None or t1 <= t0:
-                grid = np.empty(0)
-            else:
-                grid = np.arange(math.ceil(t0 / dt) * dt, t1, dt)
-            tt = np.unique(np.concatenate([grid, p.t, np.asarray(p.extra_t)]))
-            if grid.size and p.dense is not None:
-                yy = p.dense(tt)
-                if p.extra_t:  # events are exact roots: keep their states
-                    idx = np.searchsorted(tt, p.extra_t)
-                    yy[:, idx] = np.asarray(p.extra_y).T
-            else:
-                tt = np.concatenate([p.t, np.asarray(p.extra_t, dtype=float)])
-                yy = np.column_stack([p.y] + [np.asarray(y)[:, None] for y in p.extra_y])
-                order = np.argsort(tt, kind="stable")
-                tt, yy = tt[order], yy[:, order]
-            x, v = yy[0], yy[1]
-            u = x - seat.slack
-            cols["t"].append(tt)
-            cols["x"].append(x)
-            cols["v"].append(v)
-            cols["w"].append(yy[2])
-            cols["d"].append(yy[3])
-            cols["f"].append(_Affine.at(p.aff.force, x, v))
-            cols["e"].append(_Affine.at(p.aff.spring, x, v))
-            loading = p.mode.loading or not seat.hysteretic
-            cols["um"].append(np.maximum(u, 0.0) if loading else np.full(u.size, p.mode.u_m))
-            # The backbone force at u_m on this piece's own branch: at a force jump (a
-            # plateau below the strength) the left and right limits differ.
-            f_m = np.maximum(cols["e"][-1], 0.0)  # in the slack, u_m = 0 where F = 0
-            cols["fm"].append(f_m if loading else np.full(u.size, p.mode.f_m))
-        t, x, v, w, d, f, e, u_m, f_m = (np.concatenate(cols[k]) for k in cols)
-        x_max = np.maximum.accumulate(u_m) + seat.slack
+        t, (x, v, w, d), owner = self._samples(dt_out)
+        pieces = self.pieces
+        force = np.array([p.aff.force for p in pieces])[owner]
+        spring = np.array([p.aff.spring for p in pieces])[owner]
+        f = force[:, 0] * x + force[:, 1] * v + force[:, 2]
+        e = spring[:, 0] * x + spring[:, 1] * v + spring[:, 2]
         u = x - seat.slack
+        loading = np.array([p.mode.loading or not seat.hysteretic for p in pieces])[owner]
+        memory = np.array([(p.mode.u_m, p.mode.f_m) for p in pieces])[owner]
+        u_m = np.where(loading, np.maximum(u, 0.0), memory[:, 0])
+        # The backbone force at u_m on this piece's own branch: at a force jump (a plateau
+        # below the strength) the left and right limits differ.  In the slack, u_m = 0
+        # where F = 0.
+        f_m = np.where(loading, np.maximum(e, 0.0), memory[:, 1])
+        x_max = np.maximum.accumulate(u_m) + seat.slack
         if seat.hysteretic:
             stored = np.maximum(e, 0.0) ** 2 / (2.0 * model.k)
             plastic = np.asarray(seat.work(u_m), dtype=float) - f_m**2 / (2.0 * model.k)
