@@ -249,6 +249,20 @@ def test_samples_independent_of_worker_count(sizing, tmp_path, capsys):
     assert on_dask["executor"].startswith("Executor(dask ")
 
 
+def test_a_longer_study_resumes_a_shorter_one(sizing, tmp_path):
+    """Sample i does not depend on the number of samples, so 7 samples resumed from a
+    checkpoint of 4 compute 3 and agree with 7 computed afresh."""
+    model = robust_model({**MASS_ONLY, "seed": 4})
+    ck = tmp_path / "points.jsonl"
+    robust_study(sizing, DESIGN, model, samples=4, checkpoint=ck)
+    longer = robust_study(sizing, DESIGN, model, samples=7, checkpoint=ck, resume=True)
+    assert longer.summary["resumed"] == 4 and longer.summary["completed"] == 7
+    assert longer.outputs == robust_study(sizing, DESIGN, model, samples=7).outputs
+    # Another seed is another study: nothing of the checkpoint is reused.
+    other = robust_study(sizing, DESIGN, model, samples=4, seed=5, checkpoint=ck, resume=True)
+    assert other.summary["resumed"] == 0
+
+
 def _write_design(tmp_path: Path, design=DESIGN) -> Path:
     path = tmp_path / "result.json"
     path.write_text(json.dumps({"status": "optimal", "design": design}))
