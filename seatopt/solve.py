@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import partial
 from itertools import product
 
@@ -143,24 +143,25 @@ class LoadCase:
 
 @dataclass(frozen=True)
 class MassModel:
-    """Seat mass = base + per_strength·F_d + capacity/SEA + per_stiffness·k (SI)."""
+    """Seat mass = base + Σ over axes (per_strength·F + capacity/SEA + per_stiffness·k), SI.
+
+    ``base`` is the seat's own frame, counted once however many axes it has; F is an
+    axis's strength (crush force, preload) and the capacity its energy absorbed beyond the
+    elastic limit up to breaking or bottoming.
+    """
 
     base: float = 0.0
     per_strength: float = 0.0
     sea: float = math.inf
     per_stiffness: float = 0.0
 
-    def mass(self, seat: seats.ForceLaw, capacity):
+    def axis_mass(self, seat: seats.ForceLaw, capacity):
+        """The mass one axis adds to the base."""
         strength = getattr(seat, "strength", None)
         if strength is None:
             strength = getattr(seat, "crush_force", getattr(seat, "preload", 0.0))
         absorber = 0.0 if math.isinf(self.sea) else capacity / self.sea
-        return (
-            self.base
-            + self.per_strength * strength
-            + absorber
-            + self.per_stiffness * seat.stiffness
-        )
+        return self.per_strength * strength + absorber + self.per_stiffness * seat.stiffness
 
 
 @dataclass(frozen=True)
@@ -284,14 +285,22 @@ def _exact_case(problem: Sizing, values: dict, case: LoadCase, sweep: int) -> _E
 def _objective_value(problem: Sizing, values: dict, exact: list[_Exact]) -> float:
     if problem.objective == "peak_g":
         return max(e.peak for e in exact) / problem.g
-    return sum(_axis_mass(problem, a, values[a.name]) for a in problem.axes)
+    return _seat_mass(problem, values)
+
+
+def _seat_mass(problem: Sizing, values: dict):
+    """The mass model's seat mass (floats or CasADi expressions)."""
+    return problem.mass_model.base + sum(
+        _axis_mass(problem, a, values[a.name]) for a in problem.axes
+    )
 
 
 def _axis_mass(problem: Sizing, axis: Axis, values: dict):
     seat = axis.seat(values, problem.mass, 1e-4)
     x_b = seat.break_stroke if axis.law == "elastic-plastic" else seat.bottoming_stroke
-    capacity = seat.post_elastic_energy(x_b) if math.isfinite(x_b) else 0.0
-    return problem.mass_model.mass(seat, capacity)
+    finite = is_symbolic(x_b) or math.isfinite(x_b)  # a free stroke is an SX symbol
+    capacity = seat.post_elastic_energy(x_b) if finite else 0.0
+    return problem.mass_model.axis_mass(seat, capacity)
 
 
 def _violation(problem: Sizing, exact: list[_Exact]) -> float:
@@ -407,14 +416,8 @@ class _NLP:
         self._solvers: dict[str, ca.Function] = {}
         self.n_free = n
         self.peak_scale = peak_scale
-        self._outputs = ca.Function(
-            "out",
-            [self.w, eps],
-            [
-                ca.vertcat(*[t.stroke for t in self.trajs]),
-                ca.vertcat(*[t.decel for t in self.trajs]),
-            ],
-        )
+        outputs = [y for t in self.trajs for y in (t.stroke, t.decel)]
+        self._outputs = ca.Function("out", [self.w, eps], outputs)
         self.eps_final = 0.005
 
     def _add(self, g, lbg, ubg, expr, lo, hi, tag):
@@ -491,10 +494,15 @@ class _NLP:
         stats["f"] = float(sol["f"])
         return np.array(sol["x"]).ravel(), stats
 
-    def figures(self, w: np.ndarray) -> tuple[float, float]:
-        """The NLP's own largest stroke (m) and peak (m/s²) over all scenarios."""
-        stroke, decel = self._outputs(w, self.eps_final)
-        return float(ca.mmax(stroke)), float(ca.mmax(decel))
+    def figures(self, w: np.ndarray) -> dict[int, tuple[float, float]]:
+        """The NLP's own largest stroke (m) and peak (m/s²) of each load case, over its
+        scenarios."""
+        out: dict[int, tuple[float, float]] = {}
+        values = self._outputs(w, self.eps_final)
+        for sc, stroke, decel in zip(self.scens, values[::2], values[1::2], strict=True):
+            s_old, p_old = out.get(sc.case, (-math.inf, -math.inf))
+            out[sc.case] = (max(s_old, float(ca.mmax(stroke))), max(p_old, float(ca.mmax(decel))))
+        return out
 
 
 _CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
@@ -526,7 +534,7 @@ def _design_terms(problem: Sizing, values: dict, s_sx, eps_sx) -> dict:
         if axis.law == "crushable":
             terms[("bottoming", axis.name)] = seat.bottoming_stroke
     if problem.objective == "mass":
-        terms[("mass", "")] = sum(_axis_mass(problem, a, values[a.name]) for a in problem.axes)
+        terms[("mass", "")] = _seat_mass(problem, values)
     keys = list(terms)
     fn = ca.Function("design", [s_sx, eps_sx], [ca.vertcat(*[terms[k] for k in keys])])
 
@@ -676,6 +684,12 @@ def solve(
         of their bounds.
     """
     t_start = time.perf_counter()
+    if len({c.axis for c in problem.load_cases}) > 1:
+        parts = [
+            solve(sub, starts, sweep, max_rounds, verbose, start)
+            for sub in _axis_problems(problem)
+        ]
+        return _combine(problem, parts, t_start)
     free = _free_variables(problem)
     sweep_start = max(5, sweep // 4)
     first = None
@@ -729,6 +743,65 @@ def solve(
     if best is None:
         return _failed(problem, "IPOPT failed from every start", t_start)
     return _result(problem, free, best, t_start, 1 + probes)
+
+
+def _axis_problems(problem: Sizing) -> list[Sizing]:
+    """One sub-problem per axis, with that axis's load cases.
+
+    The axes share no parameter and each constraint belongs to one axis, and the
+    objective is a sum (the mass: the base counted in the first sub-problem only) or a
+    maximum (the peak) of per-axis terms, so the sub-problems' optima together are the
+    optimum, exactly; solving them apart spares each axis the others' exchange and
+    back-off rounds.
+    """
+    subs = []
+    for k, axis in enumerate(
+        a for a in problem.axes if a.name in {c.axis for c in problem.load_cases}
+    ):
+        model = problem.mass_model if k == 0 else replace(problem.mass_model, base=0.0)
+        cases = tuple(c for c in problem.load_cases if c.axis == axis.name)
+        subs.append(replace(problem, axes=(axis,), load_cases=cases, mass_model=model))
+    return subs
+
+
+def _combine(problem: Sizing, parts: list[SizingResult], t_start: float) -> SizingResult:
+    """The whole problem's result from its per-axis results (see :func:`_axis_problems`),
+    load cases back in the problem's order."""
+    rank = ("optimal", "unverified", "infeasible", "failed")
+    status = max((p.status for p in parts), key=rank.index)
+    axes = [a.name for a in problem.axes if a.name in {c.axis for c in problem.load_cases}]
+    queues = {name: list(p.load_cases) for name, p in zip(axes, parts, strict=True)}
+    cases = [queues[c.axis].pop(0) for c in problem.load_cases if queues[c.axis]]
+    objective = None
+    if all(p.objective for p in parts):
+        values = [p.objective["value"] for p in parts]
+        value = max(values) if problem.objective == "peak_g" else sum(values)
+        objective = {**parts[0].objective, "value": value}
+    diagnoses = [p.diagnosis for p in parts if p.get("diagnosis")]
+    diagnosis = None
+    if diagnoses:
+        diagnosis = {
+            "violated": [v for d in diagnoses for v in d["violated"]],
+            "physical_limit": [x for d in diagnoses for x in d["physical_limit"]],
+            "no_seat_can": any(d["no_seat_can"] for d in diagnoses),
+        }
+    return SizingResult(
+        status=status,
+        success=status == "optimal",
+        verified=all(p.verified for p in parts),
+        message="; ".join(f"{n}: {p.message}" for n, p in zip(axes, parts, strict=True)),
+        x=np.concatenate([np.atleast_1d(p.get("x", [])) for p in parts]),
+        fun=None if objective is None else objective["value"],
+        objective=objective,
+        design={k: v for p in parts for k, v in p.design.items()},
+        load_cases=cases,
+        nlp={name: p.get("nlp") for name, p in zip(axes, parts, strict=True)},
+        active=[a for p in parts for a in (p.get("active") or [])],
+        violation=max(p.get("violation", 0.0) for p in parts),
+        diagnosis=diagnosis,
+        starts=sum(p.get("starts", 0) for p in parts),
+        solve_time_s=time.perf_counter() - t_start,
+    )
 
 
 def _unsolved(problem: Sizing, free: list[_Free], row, why: str) -> dict:
@@ -787,7 +860,9 @@ def _from_start(
         s = np.clip(w[: len(free)], 0.0, 1.0)
         values = _values(problem, free, s)
         exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
-        nlp_stroke, nlp_peak = nlp.figures(w)
+        nlp_cases = nlp.figures(w)
+        nlp_stroke = max(v[0] for v in nlp_cases.values())
+        nlp_peak = max(v[1] for v in nlp_cases.values())
         cand = dict(
             s=s,
             values=values,
@@ -797,6 +872,7 @@ def _from_start(
             w=w,
             nlp_stroke=nlp_stroke,
             nlp_peak=nlp_peak,
+            nlp_cases=nlp_cases,
             objective=_objective_value(problem, values, exact),
             violation=_violation(problem, exact),
         )
@@ -838,18 +914,15 @@ def _better(a, b) -> bool:
 
 
 def _agrees(problem: Sizing, cand) -> bool:
-    """Exact and NLP figures within 0.5 % in peak and 1 mm in stroke, all constraints met."""
-    if cand["violation"] > 1e-9 or cand["stats"]["return_status"] not in (
-        "Solve_Succeeded",
-        "Solved_To_Acceptable_Level",
-    ):
+    """Exact and NLP figures within 0.5 % in peak and 1 mm in stroke on every load case,
+    all constraints met (a maximum over all cases would let one case hide another's)."""
+    if cand["violation"] > 1e-9 or cand["stats"]["return_status"] not in _CONVERGED:
         return False
-    exact_peak = max(e.peak for e in cand["exact"])
-    exact_stroke = max(e.stroke for e in cand["exact"])
-    return (
-        abs(exact_peak - cand["nlp_peak"]) <= 5e-3 * exact_peak
-        and abs(exact_stroke - cand["nlp_stroke"]) <= 1e-3
-    )
+    for i, e in enumerate(cand["exact"]):
+        stroke, peak = cand["nlp_cases"][i]
+        if abs(e.peak - peak) > 5e-3 * e.peak or abs(e.stroke - stroke) > 1e-3:
+            return False
+    return True
 
 
 def _exchange(problem: Sizing, scens: list[_Scen], exact: list[_Exact], extra: list) -> bool:
