@@ -731,7 +731,12 @@ def _cmd_robust(args: argparse.Namespace) -> int:
             checkpoint=None if out is None else out / "robust-checkpoint.jsonl",
             resume=args.resume,
         )
-    summary = {"problem": str(args.problem), "title": problem.title, **result.summary}
+    summary = {
+        "problem": str(args.problem),
+        "title": problem.title,
+        "design_from": args.design or "seatopt solve (the problem's optimum)",
+        **result.summary,
+    }
     if result.interrupted:
         print(
             f"seatopt robust: interrupted after {result.summary['completed']} of "
