@@ -1,0 +1,242 @@
+"""The closed-form simulator path against the numerical one (DOP853), and its own checks.
+
+``simulate(..., method="auto")`` (the default) propagates every mode on a pulse segment in
+closed form; ``method="dop853"`` integrates the same equations numerically with the same
+event logic.  The numerical path at rtol 1e-13 is the independent reference here: it shares
+the model and the mode-switching rules, but not the propagation, the event location or the
+energy quadratures.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from scipy.optimize import brentq
+
+from seatopt import pulses
+from seatopt.seats import Crushable, Duplex, Elastic, ElasticPlastic
+from seatopt.simulate import simulate
+
+M = 90.718474  # 200 lb, the report's passenger
+G = 9.80665
+
+
+def _k(f_n: float) -> float:
+    return (2 * math.pi * f_n) ** 2 * M
+
+
+# ------------------------------------------------------------------- pulses in closed form
+
+_SHAPES = [pulses.table_i(c, d) for c in ("transport", "cargo") for d in (50, 80, 130, 180)]
+_SHAPES += [pulses.table_i("transport", 80, shape=s) for s in pulses.RISE_SHAPES]
+_SHAPES += [
+    pulses.trapezoid(10 * G, 0.03, 0.0, 0.05, shape=s, start=0.01) for s in pulses.RISE_SHAPES
+]
+_SHAPES += [
+    pulses.cfr_562(25, 2),
+    pulses.Triangle(10 * G, 0.1, 0.1),
+    pulses.sequence(
+        pulses.table_i("cargo", 80), pulses.table_i("cargo", 80, deceleration="second"), gap=0.2
+    ),
+    pulses.Record(np.linspace(0.0, 0.1, 50), 100 * np.abs(np.sin(np.arange(50.0))), start=0.02),
+]
+
+
+@pytest.mark.parametrize("pulse", _SHAPES, ids=lambda p: type(p).__name__)
+def test_closed_form_equals_the_pulse_between_corners(pulse):
+    """Between consecutive corners (and before and after the pulse) the closed form
+    c0 + c1·t + Σ A sin(Ωt + φ) equals ``pulse(t)`` to round-off (1e-13 of the peak: the
+    sines' arguments are ~100 rad, whose round-off is ~1e-14), and an interval reaching over
+    a corner has no closed form."""
+    corners = sorted(set(pulse.corners()))
+    edges = [corners[0] - 0.1, *corners, corners[-1] + 0.3]
+    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+        form = pulse.closed_form(lo, hi)
+        assert form is not None
+        c0, c1, sines = form
+        t = np.linspace(lo, hi, 101)[1:-1]
+        value = c0 + c1 * t + sum(a * np.sin(w * t + ph) for a, w, ph in sines)
+        assert np.max(np.abs(value - pulse(t))) <= 1e-13 * pulse.peak
+    assert pulse.closed_form(edges[1] - 1e-3, edges[2] + 1e-3) is None
+
+
+def test_long_record_has_no_closed_form_over_its_support():
+    """A long record's corners are only its ends (the simulator steps it numerically), so
+    the closed form over its support is refused."""
+    t = np.linspace(0.0, 0.2, 1000)
+    rec = pulses.Record(t, 50 * np.sin(20 * t) ** 2)
+    assert rec.corners() == [0.0, 0.2]
+    assert rec.closed_form(0.0, 0.2) is None
+
+
+# ------------------------------------------------------------- against the numerical path
+
+_pulse = st.one_of(
+    st.builds(pulses.HalfSine, st.floats(3 * G, 40 * G), st.floats(0.01, 0.3)),
+    st.builds(
+        lambda a, r, d, shape: pulses.Trapezoid(a, r, d, r, shape),
+        st.floats(3 * G, 30 * G),
+        st.floats(0.005, 0.1),
+        st.floats(0.0, 0.3),
+        st.sampled_from(pulses.RISE_SHAPES),
+    ),
+    st.builds(
+        lambda a, r, w: pulses.Triangle(a, r * w, w),
+        st.floats(5 * G, 30 * G),
+        st.floats(0.1, 1.0),
+        st.floats(0.02, 0.3),
+    ),
+    st.builds(
+        lambda c, f, s, shape: pulses.table_i(c, f, secondary_start=s, shape=shape),
+        st.sampled_from(["transport", "cargo"]),
+        st.sampled_from([50, 80, 130, 180]),
+        st.floats(0.0, 0.15),
+        st.sampled_from(pulses.RISE_SHAPES),
+    ),
+    st.builds(
+        lambda vals, start: pulses.Record(
+            np.linspace(0.0, 0.15, len(vals)), np.array(vals), start=start
+        ),
+        st.lists(st.floats(0.0, 25 * G), min_size=3, max_size=30),
+        st.floats(0.0, 0.02),
+    ),
+    st.builds(
+        lambda gap: pulses.sequence(
+            pulses.table_i("transport", 80),
+            pulses.table_i("transport", 80, deceleration="second"),
+            gap=gap,
+        ),
+        st.floats(0.05, 0.5),
+    ),
+)
+
+
+def _seat(kind, f_n, strength_g, plateau_frac, hardening_frac, slack, zeta, stroke):
+    k = _k(f_n)
+    if kind == "elastic":
+        return Elastic(k=k, slack=slack, damping_ratio=zeta)
+    if kind == "plastic":
+        f_d = strength_g * G * M
+        return ElasticPlastic(
+            k=k,
+            strength=f_d,
+            plateau=plateau_frac * f_d,
+            hardening=hardening_frac * k,
+            break_at=f_d / k + stroke,
+            slack=slack,
+            damping_ratio=zeta,
+        )
+    if kind == "duplex":
+        return Duplex(
+            k1=4 * k, preload=strength_g * G * M * 0.5, k2=k / 4, slack=slack, damping_ratio=zeta
+        )
+    return Crushable(
+        crush_force=strength_g * G * M, stroke=stroke, k=50 * k, slack=slack, damping_ratio=zeta
+    )
+
+
+@settings(
+    max_examples=40, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
+)
+@given(
+    pulse=_pulse,
+    kind=st.sampled_from(["elastic", "plastic", "duplex", "crushable"]),
+    f_n=st.floats(4.0, 25.0),
+    strength_g=st.floats(8.0, 40.0),
+    plateau_frac=st.floats(0.5, 1.0),
+    hardening_frac=st.floats(0.0, 0.3),
+    slack=st.sampled_from([0.0, 0.01, 0.0762]),
+    zeta=st.sampled_from([0.0, 0.05, 0.3]),
+    stroke=st.floats(0.02, 0.3),
+    weight=st.booleans(),
+)
+def test_closed_form_agrees_with_dop853(
+    pulse, kind, f_n, strength_g, plateau_frac, hardening_frac, slack, zeta, stroke, weight
+):
+    """Same events (kinds in order), peak, stroke, work and dissipation as DOP853 at rtol
+    1e-13 on random seats and pulses.
+
+    Tolerances: the reference's own global error on these piecewise-linear systems is about
+    1e-11 relative (300 random runs: peaks agree to 2e-11, strokes to 5e-11, work and
+    dissipation to 4e-10 of the largest |W|), so 1e-8 on peak and stroke and 1e-8 of max|W|
+    on the energies leave two orders of margin, while a misplaced event or a lost step
+    shows at 1e-4 or worse.  Event times agree to 1e-6 s: a kink reached from rest on a
+    pulse that starts with zero slope (a tie) is dated only to where the motion leaves
+    round-off, ~1e-7 s; elsewhere they agree to ~1e-9 s.
+    """
+    if weight and slack > 0:
+        slack = 0.0  # the weight takes up a cushion's slack before the crash
+    seat = _seat(kind, f_n, strength_g, plateau_frac, hardening_frac, slack, zeta, stroke)
+    fast = simulate(seat, pulse, mass=M, weight=weight)
+    ref = simulate(seat, pulse, mass=M, weight=weight, method="dop853", rtol=1e-13)
+    assert [e.kind for e in fast.events] == [e.kind for e in ref.events]
+    for a, b in zip(fast.events, ref.events, strict=True):
+        assert a.t == pytest.approx(b.t, abs=1e-6)
+    assert (fast.broke, fast.bottomed) == (ref.broke, ref.bottomed)
+    assert fast.peak == pytest.approx(ref.peak, rel=1e-8)
+    assert fast.max_stroke == pytest.approx(ref.max_stroke, rel=1e-8)
+    scale = np.max(np.abs(ref.work))
+    assert abs(fast.work[-1] - ref.work[-1]) <= 1e-8 * scale
+    assert abs(fast.dissipated[-1] - ref.dissipated[-1]) <= 1e-8 * scale
+    assert fast.energy_residual() < 1e-9
+
+
+# ----------------------------------------------------------------- a root inside one step
+
+
+def test_turning_point_inside_one_step_is_found():
+    """A crushable absorber crushing under the rise of a triangle pulse, so slowly that the
+    closed form takes 25 ms steps (no oscillation on the crush plateau; steps at 25, 50, …
+    ms), while ẋ dips below zero for only ~2 ms, midway between two step ends: the absorber
+    must unload at that dip (a search of the steps' end points alone would miss it).
+
+    Onset (x < x_c = F_c/k, a spring under a = αt from x = 0, ẋ = v₀):
+    x = (α/ω²)(t − sin ωt/ω) + (v₀/ω) sin ωt, until x = x_c at t_c, ẋ = v_c.
+    Crush (F = F_c): ẋ = v_c + α(t² − t_c²)/2 − (F_c/m)(t − t_c), least at t* = F_c/(mα);
+    v₀ is chosen so that this least value is −1 mm/s, and the unloading is at the first root
+    of the quadratic.  The simulator stops there when ẋ = −1e-11 m/s (its velocity
+    resolution), 1e-11 s after the root, so 1e-9 s is a fair tolerance.
+    """
+    f_c, k, t_star = 15 * G * M, 1e8, 0.1125  # the dip midway between grid points
+    alpha = f_c / (M * t_star)  # 26.7 g in 0.2 s
+    pulse = pulses.Triangle(alpha * 0.2, 0.2, 0.4)
+    w = math.sqrt(k / M)
+
+    def crush_start(v0):  # the onset's end: (t_c, v_c)
+        def onset(t):
+            x = alpha / w**2 * (t - math.sin(w * t) / w) + v0 / w * math.sin(w * t)
+            v = alpha / w**2 * (1 - math.cos(w * t)) + v0 * math.cos(w * t)
+            return x, v
+
+        t_c = brentq(lambda t: onset(t)[0] - f_c / k, 0.0, 0.5 * math.pi / w, xtol=1e-16)
+        return t_c, onset(t_c)[1]
+
+    def crush_velocity(v0):  # ẋ = a0 + a1·t + a2·t² on the crush plateau
+        t_c, v_c = crush_start(v0)
+        a2, a1 = 0.5 * alpha, -f_c / M
+        return v_c - a2 * t_c**2 - a1 * t_c, a1, a2
+
+    def least(v0):
+        a0, a1, a2 = crush_velocity(v0)
+        return a0 + a1 * t_star + a2 * t_star**2
+
+    v0 = brentq(lambda v: least(v) + 1e-3, 5.0, 10.0, xtol=1e-14)
+    t_c = crush_start(v0)[0]
+    a0, a1, a2 = crush_velocity(v0)
+    t_u = (-a1 - math.sqrt(a1 * a1 - 4 * a2 * a0)) / (2 * a2)
+    dip = 2 * math.sqrt(a1 * a1 - 4 * a2 * a0) / (2 * a2)
+    assert dip < 0.2 / 8 / 5  # well inside one step (the rise segment over 8 steps)
+
+    seat = Crushable(crush_force=f_c, stroke=1.0, k=k)
+    tr = simulate(seat, pulse, mass=M, v0=v0, t_end=0.2)
+    kinds = [e.kind for e in tr.events]
+    assert kinds[:4] == ["contact", "crush", "unloading", "reloading"]
+    assert tr.events[1].t == pytest.approx(t_c, abs=1e-9)
+    assert tr.events[2].t == pytest.approx(t_u, abs=1e-9)
+
+
+def test_unknown_method_is_refused():
+    with pytest.raises(ValueError, match="method must be one of"):
+        simulate(Elastic(k=_k(10)), pulses.half_sine("10 g", "0.1 s"), method="euler")
