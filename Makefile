@@ -32,11 +32,12 @@ charts: $(STAMP)
 
 ## Regenerate the report of every shipped sizing problem (reports/<problem>/), in 2 processes.
 reports: $(STAMP)
-	for p in problems/*.toml; do \
+	@failed=""; for p in problems/*.toml; do \
 	  if $(BIN)/python -c "import sys; from seatopt.problem import is_sizing; sys.exit(not is_sizing(sys.argv[1]))" $$p; then \
-	    echo "== $$p"; $(BIN)/seatopt report $$p --out reports/$$(basename $$p .toml) --workers 2 || exit 1; \
+	    echo "== $$p"; \
+	    $(BIN)/seatopt report $$p --out reports/$$(basename $$p .toml) --workers 2 || failed="$$failed $$p"; \
 	  fi; \
-	done
+	done; test -z "$$failed" || { echo "make reports: failed:$$failed"; exit 1; }
 
 ## Every benchmark in benchmarks/, each printing JSON.
 bench: $(STAMP)

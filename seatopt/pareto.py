@@ -29,7 +29,10 @@ higher point's limit as well: a feasible start.  The lowest point is solved from
 the highest finished, verified point below it, with ``warm_starts`` starts (the
 neighbour's design first, see :func:`seatopt.solve.solve`).  With W workers a wave of W
 points moves up the range, each started from the best-placed finished point, so only one
-point is solved cold (more where the lowest points do not verify).
+point is solved cold (more where the lowest points do not verify).  A cold solve with
+several starts takes several times a warm one; with a worker to spare it is paired with a
+single-start solve of the same point, the wave goes on from whichever finishes first, and
+the better of the two is kept (noted under ``seed``).
 
 The least objective cannot rise when the limit is relaxed.  Once every point is done, a
 verified point worse (by more than 0.1 %) than a verified point below it has stopped in a
@@ -272,10 +275,10 @@ def _plain(value: Any) -> Any:
 
 
 def _seat_mass(sizing: Sizing, design: dict) -> float:
-    # The solver's own mass model evaluation (one definition of the mass).
-    from .solve import _axis_mass
+    # The solver's own evaluation of the mass model (one definition of the mass).
+    from .solve import _seat_mass as seat_mass
 
-    return float(sum(_axis_mass(sizing, a, design[a.name]) for a in sizing.axes))
+    return float(seat_mass(sizing, design))
 
 
 def solve_point(sizing: Sizing, starts: int, sweep: int, start: dict | None = None) -> dict:
@@ -605,9 +608,11 @@ def pareto(
         checkpoint.clear()
     points: dict[int, dict] = {}
     for i in range(n):
-        # A point whose solve raised is tried again; a solver's verdict is a result.
-        if spec.key(i) in saved and saved[spec.key(i)]["status"] != "error":
-            points[i] = saved[spec.key(i)]
+        # A point whose solve raised is tried again, and so is one whose companion solve
+        # had not finished (provisional); a solver's verdict is a result.
+        got = saved.get(spec.key(i))
+        if got is not None and got["status"] != "error" and not got.get("provisional"):
+            points[i] = got
     resumed = len(points)
     opt = saved.get(f"{spec.x}|{spec.y}|optimum") if optimum else None
     if opt is not None and opt["status"] == "error":
@@ -655,7 +660,11 @@ def _capacity(ex) -> int:
 
 @dataclass
 class _Sweep:
-    """The state of one front's sweep (see :func:`pareto`)."""
+    """The state of one front's sweep (see :func:`pareto`).
+
+    A running task is (index, start_from, kind): ``"point"`` (a point's solve), ``"quick"``
+    (a cold point's single-start companion, see :meth:`fill`) or ``"repair"``.
+    """
 
     ex: Any
     sizing: Sizing
@@ -665,19 +674,25 @@ class _Sweep:
     sweep: int
     warm: bool
     points: dict[int, dict] = field(default_factory=dict)
-    running: dict[Any, tuple[int | None, int | None, bool]] = field(default_factory=dict)
+    running: dict[Any, tuple[int | None, int | None, str]] = field(default_factory=dict)
 
-    def submit(self, i: int | None, start_from: int | None, repair: bool = False) -> None:
+    def submit(self, i: int | None, start_from: int | None, kind: str = "point") -> None:
         """Start point ``i`` (None: the unmodified problem) from point ``start_from``."""
         spec = self.spec
         problem = self.sizing if i is None else variant(self.sizing, spec, spec.limits[i])
         start = None if start_from is None else self.points[start_from]["record"]["design"]
-        starts = self.starts if start is None else self.warm_starts
+        starts = self.starts if start is None and kind == "point" else self.warm_starts
         fut = self.ex.submit(solve_point, problem, starts, self.sweep, start)
-        self.running[fut] = (i, start_from, repair)
+        self.running[fut] = (i, start_from, kind)
 
     def fill(self, workers: int, bar) -> None:
-        """Start points, then repairs, until every worker is busy or nothing is ready."""
+        """Start points, then repairs, until every worker is busy or nothing is ready.
+
+        A cold point with several starts takes several times a warm one, and the wave
+        behind it would wait: with a worker to spare, the same point is also solved with
+        a single start, the wave goes on from whichever finishes first, and the better of
+        the two is kept.
+        """
         n = len(self.spec.limits)
         while len(self.running) < workers:
             busy = {i for i, _, _ in self.running.values() if i is not None}
@@ -685,34 +700,47 @@ class _Sweep:
             pick = _schedule(n, started, _verified(self.points), len(busy), self.warm)
             if pick is not None:
                 self.submit(*pick)
+                cold = pick[1] is None and self.warm and self.starts > self.warm_starts
+                if cold and len(self.running) < workers:
+                    self.submit(pick[0], None, "quick")
+                    bar.total += 1
                 continue
             if len(started) < n or not self.warm:
                 return  # repairs wait until every point has been started
             fixes = _repairs(self.spec, self.points, busy)
             if not fixes:
                 return
-            self.submit(*fixes[0], repair=True)
+            self.submit(*fixes[0], "repair")
             bar.total += 1
 
     def finish(self, fut) -> tuple[str, dict, int | None]:
         """Collect a finished future: (checkpoint key, point, index or None)."""
-        i, start_from, repair = self.running.pop(fut)
+        i, start_from, kind = self.running.pop(fut)
         point = _finish(fut, self.sizing, self.spec, i, start_from)
         if i is None:
             return f"{self.spec.x}|{self.spec.y}|optimum", point, None
-        if repair:
-            point = _after_repair(self.spec, self.points[i], point, start_from)
+        twin = any(j == i for j, _, _ in self.running.values())
+        if kind == "repair":
+            point = _keep_better(self.spec, self.points[i], point, "repair", start_from)
+        elif i in self.points:  # the other of a cold point's two solves came first
+            point = _keep_better(self.spec, self.points[i], point, "seed", None)
+        if twin:
+            point["provisional"] = True  # its companion still runs; a resume solves it again
+        else:
+            point.pop("provisional", None)
         self.points[i] = point
         return self.spec.key(i), point, i
 
 
-def _after_repair(spec: FrontSpec, old: dict, new: dict, start_from: int) -> dict:
-    """Keep the better of a point and its repair (verified first), noting the attempt."""
+def _keep_better(spec: FrontSpec, old: dict, new: dict, note: str, start_from) -> dict:
+    """The better of two solves of one point (verified first, then the lower objective),
+    with the attempt noted under ``note``: from where, its objective, whether it was kept."""
     ok = new["status"] == "optimal" and new["x"] is not None
-    better = ok and _objective(spec, new) < _objective(spec, old)
-    kept = new if better else old
+    old_ok = old["status"] == "optimal" and old["x"] is not None
+    better = ok and (not old_ok or _objective(spec, new) < _objective(spec, old))
+    kept = dict(new if better else old)
     tried = _objective(spec, new) if new["x"] is not None else None
-    kept["repair"] = {"from": start_from, "objective": tried, "kept": bool(better)}
+    kept[note] = {"from": start_from, "objective": tried, "kept": bool(better)}
     return kept
 
 
@@ -1060,9 +1088,12 @@ def _table_settings(problem: SizingProblem) -> dict:
 
 def settings(problem: SizingProblem, sizing: Sizing, x=None, y=None, points=None, lim=None):
     """The front a problem asks for: command-line values over its ``[pareto]`` table over
-    the defaults (x = stroke, y = the problem's objective, 12 points, default range)."""
+    the defaults (x = the stroke of the first load case's axis, y = the problem's
+    objective, 12 points, the default range of :func:`front_spec`)."""
     table = _table_settings(problem)
-    x = x or table.get("x", "stroke")
+    # Several axes: the stroke of the first load case's axis.
+    first = "stroke" if len(sizing.axes) == 1 else f"stroke:{sizing.load_cases[0].axis}"
+    x = x or table.get("x", first)
     y = y or table.get("y", sizing.objective)
     n = points or table.get("points", 12)
     raw = lim or table.get("range")
