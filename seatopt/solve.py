@@ -250,22 +250,51 @@ class _Exact:
     stroke_start: float | None  # the timing of the largest stroke
     t_stroke: float  # when the largest stroke is reached (for the horizon)
     kinks: dict = field(default_factory=dict)  # timing -> kink times of that run
+    windows: dict = field(default_factory=dict)  # timing -> [_Window] of that run
+
+
+@dataclass(frozen=True)
+class _Window:
+    """One deceleration of a load case's pulse as the exact run met it: from t0 (the state
+    there, for a later deceleration of a sequence) to the next deceleration's start."""
+
+    t0: float
+    t_next: float
+    part_end: float
+    t_top: float  # when the largest stroke in the window is reached
+    x0: float | None = None
+    v0: float | None = None
+    x_max: float | None = None
+
+    def t_end(self) -> float:
+        """The transcription's horizon: a quarter past the pulse or the largest stroke."""
+        reach = max(self.part_end, self.t_top) - self.t0
+        return min(self.t_next, self.t0 + 1.25 * reach + 0.02)
+
+
+def _windows(pulse: pulses.Pulse, tr) -> list[_Window]:
+    """The exact run's windows: one for a single deceleration, one per pulse of a
+    :class:`~seatopt.pulses.Sequence` (later ones with the state the run reached)."""
+    parts = pulse.pulses if isinstance(pulse, pulses.Sequence) else (pulse,)
+    starts = [0.0] + [p.start for p in parts[1:]]
+    out = []
+    for k, part in enumerate(parts):
+        t0, t_next = starts[k], (starts[k + 1] if k + 1 < len(parts) else math.inf)
+        inside = (tr.t >= t0) & (tr.t < t_next)
+        t_top = float(tr.t[inside][np.argmax(tr.x[inside])]) if inside.any() else t0
+        state = {}
+        if k > 0:
+            state = dict(
+                x0=float(np.interp(t0, tr.t, tr.x)),
+                v0=float(np.interp(t0, tr.t, tr.v)),
+                x_max=float(np.interp(t0, tr.t, tr.x_max)),
+            )
+        out.append(_Window(t0, t_next, part.end, t_top, **state))
+    return out
 
 
 def _exact_case(problem: Sizing, values: dict, case: LoadCase, sweep: int) -> _Exact:
-    axis = problem.axis(case.axis)
-    seat = axis.seat(values[axis.name], problem.mass, 1e-4)
-    runs = []
-    for start in _timings(case, sweep):
-        tr = simulate(
-            seat,
-            _scenario_pulse(case, start),
-            mass=problem.mass,
-            weight=case.weight,
-            v0=case.v0,
-            g=problem.g,
-        )
-        runs.append((start, tr))
+    runs = [(start, _run(problem, values, case, start)) for start in _timings(case, sweep)]
     i_pk = max(range(len(runs)), key=lambda i: runs[i][1].peak)
     i_st = max(range(len(runs)), key=lambda i: runs[i][1].max_stroke)
     top = runs[i_st][1]
@@ -279,6 +308,7 @@ def _exact_case(problem: Sizing, values: dict, case: LoadCase, sweep: int) -> _E
         stroke_start=runs[i_st][0],
         t_stroke=float(top.t[int(np.argmax(top.x))]),
         kinks={start: tuple(e.t for e in tr.events) for start, tr in runs},
+        windows={start: _windows(_scenario_pulse(case, start), tr) for start, tr in runs},
     )
 
 
@@ -328,6 +358,21 @@ class _Scen:
     start: float | None
     t_end: float
     knots: tuple[float, ...] = ()
+    window: int = 0
+    t0: float = 0.0
+    x0: float | None = None
+    v0: float | None = None
+    x_max: float | None = None
+    s_ref: np.ndarray | None = None  # the design the start state is linearised about
+    jac: np.ndarray | None = None  # d(x0, v0, x_max)/ds there (3 × n)
+
+    def start_state(self, s):
+        """(x0, v0, x_max) at design s (floats or SX): first order about ``s_ref``."""
+        if self.jac is None:
+            return self.x0, self.v0, self.x_max
+        ds = s - ca.DM(self.s_ref) if is_symbolic(s) else np.asarray(s) - self.s_ref
+        row = [ca.mtimes(ca.DM(self.jac[i]).T, ds) for i in range(3)]
+        return self.x0 + row[0], self.v0 + row[1], self.x_max + row[2]
 
 
 class _NLP:
@@ -355,7 +400,11 @@ class _NLP:
         theta = (ca.vertcat(s_sx, eps_sx), ca.vertcat(s, eps))
         values = _values(problem, free, s_sx)
         design = _design_terms(problem, values, s_sx, eps_sx)(s, eps)
-        w, lbw, ubw = [s], [np.zeros(n)], [np.ones(n)]
+        lo, hi = np.zeros(n), np.ones(n)
+        for sc in scens:
+            if sc.s_ref is not None:
+                lo, hi = np.maximum(lo, sc.s_ref - _TRUST), np.minimum(hi, sc.s_ref + _TRUST)
+        w, lbw, ubw = [s], [lo], [hi]
         peak_scale = 10.0 * problem.g
         if problem.objective == "peak_g":
             p_var = ca.MX.sym("P")
@@ -370,6 +419,7 @@ class _NLP:
             axis = problem.axis(case.axis)
             seat = axis.seat(values[axis.name], problem.mass, eps_sx)
             pulse = _scenario_pulse(case, sc.start)
+            x0, v0, x_max = sc.start_state(s_sx)
             scen = Scenario(
                 pulse,
                 problem.mass,
@@ -378,9 +428,11 @@ class _NLP:
                 axis.stroke_limit,
                 max(pulse.delta_v, abs(case.v0), 1.0),
                 problem.g,
-                memory=_needs_memory(pulse),
-                v0=case.v0,
+                v0=case.v0 if v0 is None else v0,
                 knots=sc.knots,
+                t0=sc.t0,
+                x0=x0,
+                x_max=x_max,
             )
             tr = transcribe(seat, scen, problem.method, theta)
             self.trajs.append(tr)
@@ -515,12 +567,6 @@ _WARM = {
 }
 
 
-def _needs_memory(pulse: pulses.Pulse) -> bool:
-    """A sequence of decelerations reloads a seat that has yielded: the NLP must carry its
-    largest distortion so far (its permanent set)."""
-    return isinstance(pulse, pulses.Sequence)
-
-
 def _design_terms(problem: Sizing, values: dict, s_sx, eps_sx) -> dict:
     """The design-only expressions, keyed (name, axis), as one SX function of (s, ε)."""
     terms: dict[tuple[str, str], object] = {}
@@ -639,20 +685,26 @@ def _regula_falsi(fits, top, target: float, iterations: int = 8):
     return best
 
 
+def _case_scens(i: int, e: _Exact, start: float | None) -> list[_Scen]:
+    """The scenarios of load case i at one secondary timing: one per deceleration."""
+    kinks = e.kinks.get(start, ())
+    return [
+        _Scen(i, start, w.t_end(), kinks, k, w.t0, w.x0, w.v0, w.x_max)
+        for k, w in enumerate(e.windows[start])
+    ]
+
+
 def _scenarios(problem: Sizing, exact: list[_Exact], extra=()) -> list[_Scen]:
     out = []
     for i, (case, e) in enumerate(zip(problem.load_cases, exact, strict=True)):
-        t_end = max(case.pulse.end, e.t_stroke) * 1.25 + 0.02
         starts = {e.peak_start, e.stroke_start} if case.worst else {None}
         for start in sorted(starts, key=lambda v: -1.0 if v is None else v):
-            out.append(_Scen(i, start, t_end, e.kinks.get(start, ())))
-    for i, start, _ in extra:
+            out += _case_scens(i, e, start)
+    for i, start in extra:
         if not any(
             sc.case == i and sc.start is not None and abs(sc.start - start) < 1e-9 for sc in out
         ):
-            e = exact[i]
-            t_end = max(problem.load_cases[i].pulse.end, e.t_stroke) * 1.25 + 0.02
-            out.append(_Scen(i, start, t_end, e.kinks.get(start, ())))
+            out += _case_scens(i, exact[i], start)
     return out
 
 
@@ -852,7 +904,7 @@ def _from_start(
     ``fallback`` IPOPT only gets its warm start (see :meth:`_NLP.solve`)."""
     backoff: dict = {}
     extra: list = []
-    scens = _scenarios(problem, exact0)
+    scens = _linearised(problem, free, s0, _scenarios(problem, exact0))
     best = None
     for _ in range(max_rounds):
         nlp = _NLP(problem, free, scens, backoff, options)
@@ -888,21 +940,110 @@ def _from_start(
         short = _horizon_short(scens, exact)
         if stats["return_status"] not in _CONVERGED and not short:
             break  # neither a new timing nor a back-off helps a problem IPOPT cannot solve
-        changed = _exchange(problem, scens, exact, extra)
+        changed = _exchange(problem, scens, exact, extra) or _states_moved(scens, exact, s)
         if not (short or changed):
             # Only with every worst timing seen and the horizon long enough is an exceeded
             # limit the smooth model's error, which backing off corrects.
             changed = _back_off(problem, exact, backoff)
         if not (changed or short):
             break
-        scens = _scenarios(problem, exact, extra)
+        scens = _linearised(problem, free, s, _scenarios(problem, exact, extra))
         s0 = s
     return best
 
 
+_TRUST = 0.15  # scaled half-width of the design box around a linearisation point
+_STEP = 1e-3  # scaled finite-difference step for the start states' sensitivities
+
+
+def _linearised(problem: Sizing, free: list[_Free], s: np.ndarray, scens: list[_Scen]):
+    """Give every later deceleration's scenario the sensitivity of its start state to the
+    design, by forward differences of exact runs at ``s``.
+
+    The state the occupant and seat are in when a second deceleration begins (distortion,
+    velocity, permanent set) depends on the design through the whole first deceleration
+    and the rebound after it.  The NLP takes it to first order about ``s`` — like a
+    Newton step of the fixed point "the state the design leads to" — and keeps the design
+    within :data:`_TRUST` of ``s``, where the linearisation holds; the rounds of
+    :func:`_from_start` move ``s`` until the state stops moving.
+    """
+    later = [k for k, sc in enumerate(scens) if sc.x0 is not None]
+    if not later:
+        return scens
+    columns: dict[int, list] = {k: [] for k in later}
+    for j in range(len(free)):
+        step = _STEP if s[j] + _STEP <= 1.0 else -_STEP
+        s_j = s.copy()
+        s_j[j] += step
+        values = _values(problem, free, s_j)
+        for k in later:
+            sc = scens[k]
+            case = problem.load_cases[sc.case]
+            w = _exact_case_at(problem, values, case, sc.start)[sc.window]
+            columns[k].append(
+                [(w.x0 - sc.x0) / step, (w.v0 - sc.v0) / step, (w.x_max - sc.x_max) / step]
+            )
+    return [
+        replace(sc, s_ref=s.copy(), jac=np.array(columns[k]).T) if k in columns else sc
+        for k, sc in enumerate(scens)
+    ]
+
+
+def _exact_case_at(problem: Sizing, values: dict, case: LoadCase, start) -> list[_Window]:
+    """The windows of one exact run of a load case at one secondary timing."""
+    return _windows(_scenario_pulse(case, start), _run(problem, values, case, start))
+
+
+def _run(problem: Sizing, values: dict, case: LoadCase, start: float | None):
+    """The exact simulation of a design on a load case at one secondary timing."""
+    axis = problem.axis(case.axis)
+    seat = axis.seat(values[axis.name], problem.mass, 1e-4)
+    return simulate(
+        seat,
+        _scenario_pulse(case, start),
+        mass=problem.mass,
+        weight=case.weight,
+        v0=case.v0,
+        g=problem.g,
+    )
+
+
 def _horizon_short(scens: list[_Scen], exact: list[_Exact]) -> bool:
-    """Whether the exact largest stroke comes after (or near) the end of a transcription."""
-    return any(exact[sc.case].t_stroke > 0.9 * sc.t_end for sc in scens)
+    """Whether a window's exact largest stroke comes after (or near) the end of its
+    transcription, which ends before the window does."""
+    for sc in scens:
+        w = _window_of(sc, exact)
+        if w is not None and sc.t_end < w.t_next and w.t_top > sc.t0 + 0.9 * (sc.t_end - sc.t0):
+            return True
+    return False
+
+
+def _window_of(sc: _Scen, exact: list[_Exact]) -> _Window | None:
+    windows = exact[sc.case].windows
+    key = next(
+        (
+            k
+            for k in windows
+            if k == sc.start
+            or (k is not None and sc.start is not None and abs(k - sc.start) < 1e-9)
+        ),
+        "none",
+    )
+    return None if key == "none" else windows[key][sc.window]
+
+
+def _states_moved(scens: list[_Scen], exact: list[_Exact], s: np.ndarray) -> bool:
+    """Whether the state a later deceleration starts from, as the NLP predicted it for
+    design ``s`` (see :func:`_linearised`), misses the exact run's by more than 0.2 mm or
+    2 cm/s: the fixed point is not reached yet."""
+    for sc in scens:
+        w = _window_of(sc, exact)
+        if sc.x0 is None or w is None:
+            continue
+        x0, v0, x_max = (float(v) for v in sc.start_state(s))
+        if abs(w.x0 - x0) > 2e-4 or abs(w.x_max - x_max) > 2e-4 or abs(w.v0 - v0) > 2e-2:
+            return True
+    return False
 
 
 def _better(a, b) -> bool:
@@ -931,14 +1072,13 @@ def _exchange(problem: Sizing, scens: list[_Scen], exact: list[_Exact], extra: l
     for i, (case, e) in enumerate(zip(problem.load_cases, exact, strict=True)):
         if not case.worst:
             continue
-        t_end = max(case.pulse.end, e.t_stroke) * 1.25 + 0.02
         for start in {e.peak_start, e.stroke_start}:
             seen = any(
                 sc.case == i and sc.start is not None and abs(sc.start - start) < 1e-6
                 for sc in scens
             )
             if not seen:
-                extra.append((i, start, t_end))
+                extra.append((i, start))
                 added = True
     return added
 

@@ -57,7 +57,13 @@ class Scenario:
     ``memory`` carries the hysteretic seat's largest distortion as a state; without it the
     NLP loads and unloads along the backbone, which changes nothing before the first
     maximum of the distortion and is what a single pulse needs (the exact re-simulation,
-    with the true hysteresis, is the judge).  Sequences of decelerations need it.
+    with the true hysteresis, is the judge).
+
+    A later deceleration of a sequence is transcribed on its own window [t0, t_end], from
+    the state (``x0``, ``v0``) the exact simulation reached at t0, with the largest
+    distortion so far fixed at ``x_max``: the seat then reloads along its unloading line
+    and yields again on the backbone beyond x_max, which is exact up to the window's
+    largest distortion (after it, a new unloading would need the memory to grow).
     """
 
     pulse: Pulse
@@ -70,6 +76,9 @@ class Scenario:
     memory: bool = False
     v0: float = 0.0
     knots: tuple[float, ...] = ()
+    t0: float = 0.0
+    x0: float | None = None
+    x_max: float | None = None
 
 
 @dataclass
@@ -88,9 +97,9 @@ class TrajectoryNLP:
     guess: Callable[[np.ndarray, np.ndarray], np.ndarray]  # (t, x) samples -> w0
 
 
-def mesh(pulse: Pulse, t_end: float, intervals: int, knots=()) -> np.ndarray:
-    """Exactly ``intervals`` mesh intervals on [0, t_end], with every pulse corner and every
-    extra knot a node.
+def mesh(pulse: Pulse, t_end: float, intervals: int, knots=(), t0: float = 0.0) -> np.ndarray:
+    """Exactly ``intervals`` mesh intervals on [t0, t_end], with every pulse corner and
+    every extra knot a node.
 
     The solver passes the kink times of the exact simulation of the current design
     (contact, yield, crush, bottoming) as knots, so that no collocation polynomial
@@ -100,10 +109,11 @@ def mesh(pulse: Pulse, t_end: float, intervals: int, knots=()) -> np.ndarray:
     shorter than t_end/(N − K).  Knots closer than a thousandth of t_end/N to a kept one are
     merged; extra knots beyond N/2 are dropped (pulse corners first kept).
     """
-    tol = 1e-3 * t_end / intervals
-    corners = [c for c in pulse.corners() if 0.0 < c < t_end]
-    extra = [k for k in knots if 0.0 < k < t_end]
-    kept: list[float] = [0.0, t_end]
+    span = t_end - t0
+    tol = 1e-3 * span / intervals
+    corners = [c for c in pulse.corners() if t0 < c < t_end]
+    extra = [k for k in knots if t0 < k < t_end]
+    kept: list[float] = [t0, t_end]
     for k in [*sorted(corners), *sorted(extra)]:
         if len(kept) - 1 >= intervals // 2:
             if k in corners:
@@ -117,11 +127,11 @@ def mesh(pulse: Pulse, t_end: float, intervals: int, knots=()) -> np.ndarray:
     kept.sort()
     lengths = np.diff(kept)
     spare = intervals - lengths.size
-    share = lengths / t_end * spare
+    share = lengths / span * spare
     counts = 1 + np.floor(share).astype(int)
     order = np.argsort(-(share - np.floor(share)))
     counts[order[: intervals - int(counts.sum())]] += 1
-    nodes = [0.0]
+    nodes = [t0]
     for lo, hi, n in zip(kept[:-1], kept[1:], counts, strict=True):
         nodes += list(np.linspace(lo, hi, n + 1)[1:])
     return np.array(nodes)
@@ -137,7 +147,7 @@ def _dynamics(seat: ForceLaw, sc: Scenario):
 
     def rhs(a, z):
         x, v = z[0] * xs, z[1] * vs
-        x_m = z[2] * xs if memory else None
+        x_m = z[2] * xs if memory else sc.x_max
         f = seat.force(x, v, x_m, sc.mass, SMOOTH)
         dz = [v / xs, (a + g_w - f / sc.mass) / vs]
         if memory:
@@ -149,9 +159,10 @@ def _dynamics(seat: ForceLaw, sc: Scenario):
 
 
 def _initial_state(seat: ForceLaw, sc: Scenario) -> list:
-    """Scaled initial state: statically loaded by the weight if it is on, moving at v0."""
-    x0 = seat.slack
-    if sc.weight:
+    """Scaled initial state: ``x0`` if given, else statically loaded by the weight if it
+    is on; moving at v0."""
+    x0 = seat.slack if sc.x0 is None else sc.x0
+    if sc.weight and sc.x0 is None:
         x0 = x0 + sc.mass * sc.g / seat.stiffness  # the weight stays in the elastic range
     z = [x0 / sc.x_scale, sc.v0 / sc.v_scale]
     if seat.hysteretic and sc.memory:
@@ -177,7 +188,7 @@ def transcribe(seat: ForceLaw, sc: Scenario, method=None, theta=None) -> Traject
     point.
     """
     method = Collocation() if method is None else method
-    nodes = mesh(sc.pulse, sc.t_end, method.intervals, sc.knots)
+    nodes = mesh(sc.pulse, sc.t_end, method.intervals, sc.knots, sc.t0)
     nz = 3 if seat.hysteretic and sc.memory else 2
     th_sx, th_mx = _theta(theta)
     rhs = _dynamics(seat, sc)
