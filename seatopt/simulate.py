@@ -463,10 +463,10 @@ def _horner(c: list[float], s: float) -> tuple[float, float]:
     return f, df
 
 
-def _poly_root(c: list[float], lo: float, hi: float) -> float:
-    """The root in [lo, hi] of a polynomial that changes sign there: Newton's method kept
-    inside the shrinking bracket (bisection when a step leaves it), to 1e-15."""
-    f_lo, f_hi = _horner(c, lo)[0], _horner(c, hi)[0]
+def _poly_root(c: list[float], lo: float, hi: float, f_lo: float, f_hi: float) -> float:
+    """The root in [lo, hi] of a polynomial (coefficients ``c``, highest first) with values
+    ``f_lo``, ``f_hi`` of opposite signs there: Newton's method from the secant, kept inside
+    the shrinking bracket (bisection when a step leaves it), to 1e-15."""
     if f_lo == 0.0 or f_hi == 0.0 or (f_lo > 0.0) == (f_hi > 0.0):
         # a zero at an end, or a sign change at round-off level: the end nearer zero
         return lo if abs(f_lo) <= abs(f_hi) else hi
@@ -494,21 +494,24 @@ def _poly_root(c: list[float], lo: float, hi: float) -> float:
 _SAMPLES = np.linspace(0.0, 1.0, 65)[:, None] ** _DEGREES  # (65, N+1)
 
 
-def _crossings(coef: np.ndarray, up: np.ndarray, down: np.ndarray, s_end: np.ndarray):
-    """First crossings of polynomials on [0, s_end]: ``coef`` (P, N+1), lowest first; ``up``
-    and ``down`` (P,) say which directions count.  Each is sampled at 64 intervals, then
-    the first interval with a crossing is searched by Newton's method.  Returns (P,) σ, NaN
-    where there is none."""
+def _crossings(coef: np.ndarray, direction: np.ndarray, s_end: np.ndarray) -> np.ndarray:
+    """First crossings of polynomials on [0, s_end]: ``coef`` (P, N+1), lowest first;
+    ``direction`` (P,) +1 rising, −1 falling, 0 either.  Each is sampled at 64 intervals,
+    then the first interval with a crossing is searched by Newton's method.  Returns (P,)
+    σ, NaN where there is none."""
     scaled = coef * s_end[:, None] ** _DEGREES
     g = scaled @ _SAMPLES.T  # (P, 65)
     lo, hi = g[:, :-1], g[:, 1:]
-    hit = ((lo <= 0.0) & (hi >= 0.0) & up[:, None]) | ((lo >= 0.0) & (hi <= 0.0) & down[:, None])
-    first = np.argmax(hit, axis=1)
+    sign = np.sign(g)  # (a product of the values themselves could underflow)
+    # lo ≤ 0 ≤ hi (rising) or lo ≥ 0 ≥ hi (falling): a sign change, the right way
+    hit = (sign[:, :-1] * sign[:, 1:] <= 0.0) & ((hi - lo) * direction[:, None] >= 0.0)
+    first = np.argmax(hit, axis=1).tolist()
     out = np.full(len(coef), np.nan)
-    for p in np.flatnonzero(hit[np.arange(len(coef)), first]):
-        j = int(first[p])
-        u = _poly_root(scaled[p, ::-1].tolist(), j / 64.0, (j + 1) / 64.0)
-        out[p] = u * s_end[p]
+    for p, j in enumerate(first):
+        if hit[p, j]:
+            c = scaled[p, ::-1].tolist()
+            u = _poly_root(c, j / 64.0, (j + 1) / 64.0, float(lo[p, j]), float(hi[p, j]))
+            out[p] = u * s_end[p]
     return out
 
 
@@ -530,8 +533,7 @@ def _closed_solve(lin: _Linear, t0: float, t1: float, y0, events) -> _Solution:
     evs = np.zeros((len(events), lin.n))
     evs[:, :3] = [ev.row for ev in events]
     evs += np.outer([ev.acc for ev in events], lin.mat[1])
-    up = np.array([ev.direction >= 0 for ev in events])
-    down = np.array([ev.direction <= 0 for ev in events])
+    direction = np.array([float(ev.direction) for ev in events])
     n_full = max(1, math.ceil((t1 - t0) / h - 1e-9)) - 1
     end = (t1 - t0) / h - n_full  # σ of the last step
     grid, hits, stop, done = [], [], False, 0
@@ -546,7 +548,7 @@ def _closed_solve(lin: _Linear, t0: float, t1: float, y0, events) -> _Solution:
         rows, cols = np.nonzero(np.abs(coef[:, 0]) <= spread)  # steps that may hold a root
         if rows.size:
             s_end = np.where(last & (rows == size), end, 1.0)
-            sig = _crossings(coef[rows, :, cols], up[cols], down[cols], s_end)
+            sig = _crossings(coef[rows, :, cols], direction[cols], s_end)
             found = sorted(
                 (r, s_r, i)
                 for r, s_r, i in zip(rows.tolist(), sig.tolist(), cols.tolist(), strict=True)
@@ -857,6 +859,7 @@ class _Runner:
         period = 1.0 / self.f_n
         cap = pulse.end + max(1.0, 10.0 * period) if t_stop is None else t_stop
         max_step = pulse.max_step()
+        self._leave_start_ties()
         stalls = 0
         while self.t < cap and not self.broke:
             post = t_stop is None and self.t >= pulse.end - 1e-15 and not self.peak_found
@@ -874,6 +877,15 @@ class _Runner:
             if done == "peak":
                 self.peak_found = True
                 cap = min(cap, self.t + 0.5 * period)
+
+    def _leave_start_ties(self) -> None:
+        """A run that starts on a kink (the occupant on a seat without slack, at rest) takes
+        the branch its motion enters, and says so (a contact at the start), rather than
+        ending a first mode at once."""
+        x, v = float(self.state[0]), float(self.state[1])
+        new = self.mode.copy()
+        self._settle(self.mode, new, self.model.affine(self.mode), set(), x, v)
+        self.mode = new
 
     def _enter_segment(self, corners: list[float], t_start: float, t_seg: float) -> None:
         """The pulse's closed form on the segment [last corner, t_seg] holding ``self.t``."""
