@@ -4,9 +4,10 @@ Prints JSON: for each of the eight Table I first-deceleration pulses, with the s
 report's worked example (28 g, 11.5 cps, flat plateau, 1 ft break stroke, 200 lb), the best
 and median wall time of ``seatopt.simulate`` (closed-form propagation, the default) and of
 the same simulation integrated numerically (``method="dop853"``, the earlier simulator),
-measured in the same run, interleaved so that both see the same machine load; whether each
-median meets the 20 ms target; and how far the two answers differ (peak, stroke, event
-times), which is the accuracy check of the fast path.
+measured in the same run, interleaved so that both see the same machine load (and the CPU
+time of this process, which other jobs on a shared machine hardly change); whether each
+wall-time median meets the 20 ms target; and how far the two answers differ (peak, stroke,
+event times), which is the accuracy check of the fast path.
 """
 
 from __future__ import annotations
@@ -28,21 +29,24 @@ def _seat() -> seats.ElasticPlastic:
     return seats.ElasticPlastic(k=k, strength=f_d, plateau=f_d, break_at=0.3048)
 
 
-def _timed(seat, pulse, method: str) -> tuple[float, object]:
-    t0 = time.perf_counter()
+def _timed(seat, pulse, method: str) -> tuple[float, float, object]:
+    """Wall and CPU time (this process only: robust to other jobs on the machine)."""
+    t0, c0 = time.perf_counter(), time.process_time()
     tr = simulate(seat, pulse, mass=MASS, method=method)
-    return time.perf_counter() - t0, tr
+    return time.perf_counter() - t0, time.process_time() - c0, tr
 
 
 def _case(seat, pulse, repeats: int, numerical_repeats: int) -> dict:
     simulate(seat, pulse, mass=MASS)  # warm caches (composite peak, imports)
-    fast, slow = [], []
+    fast, slow, fast_cpu, slow_cpu = [], [], [], []
     for i in range(repeats):
-        dt, tr = _timed(seat, pulse, "auto")
+        dt, cpu, tr = _timed(seat, pulse, "auto")
         fast.append(dt)
+        fast_cpu.append(cpu)
         if i < numerical_repeats:
-            dt, ref = _timed(seat, pulse, "dop853")
+            dt, cpu, ref = _timed(seat, pulse, "dop853")
             slow.append(dt)
+            slow_cpu.append(cpu)
     kinds_match = [e.kind for e in tr.events] == [e.kind for e in ref.events]
     median = 1e3 * statistics.median(fast)
     return {
@@ -50,6 +54,8 @@ def _case(seat, pulse, repeats: int, numerical_repeats: int) -> dict:
         "best_ms": 1e3 * min(fast),
         "numerical_median_ms": 1e3 * statistics.median(slow),
         "numerical_best_ms": 1e3 * min(slow),
+        "cpu_median_ms": 1e3 * statistics.median(fast_cpu),
+        "numerical_cpu_median_ms": 1e3 * statistics.median(slow_cpu),
         "speed_up": statistics.median(slow) / statistics.median(fast),
         "meets_target": median < TARGET_MS,
         "peak_g": tr.peak_g,
