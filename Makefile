@@ -16,7 +16,7 @@ setup: $(STAMP)
 
 ## The main job on a shipped problem.
 run: $(STAMP)
-	$(BIN)/seatopt simulate problems/transport-80.toml --out out/transport-80
+	$(BIN)/seatopt solve problems/min-peak-transport-80.toml --out out/min-peak-transport-80
 
 ## The default test run (slow tests excluded), then ruff.
 test: $(STAMP)

@@ -256,7 +256,7 @@ class ForceLaw:
     def post_elastic_energy(self, u_max, ops=EXACT):
         """Area under the loading curve beyond the elastic limit up to u_m (J), Fig. 14."""
         x_d = self.elastic_limit
-        if not math.isfinite(x_d):
+        if not is_symbolic(x_d) and not math.isfinite(x_d):  # math.isfinite(SX) is False
             return 0.0 * u_max
         return ops.ramp(self.work(u_max, ops) - self.work(x_d, ops))
 

@@ -470,7 +470,7 @@ class _NLP:
         self.peak_scale = peak_scale
         outputs = [y for t in self.trajs for y in (t.stroke, t.decel)]
         self._outputs = ca.Function("out", [self.w, eps], outputs)
-        self.eps_final = 0.005
+        self.eps_final = _EPS[0]
 
     def _add(self, g, lbg, ubg, expr, lo, hi, tag):
         start = sum(e.numel() for e in g)
@@ -532,10 +532,19 @@ class _NLP:
         """Solve from w0: narrow smoothing straight away from the warm start; if IPOPT does
         not converge (and ``fallback``), wide then narrow smoothing (continuation) with the
         default barrier."""
-        w, stats = self._run("warm", w0, self.eps_final)
+        w, stats = self._run("warm", w0, _EPS[0])
         if fallback and stats["return_status"] not in _CONVERGED:
             w, _ = self._run("cold", w0, 0.05)
-            w, stats = self._run("cold", w, self.eps_final)
+            w, stats = self._run("cold", w, _EPS[0])
+        if stats["return_status"] in _CONVERGED:
+            # Narrower still: with the mesh's knots at the exact kinks, the softplus band
+            # then lies inside one interval and the NLP's optimum converges to the exact
+            # one instead of stopping ~1e-4 short of it (the 0.005 band's own error).
+            w_fine, fine = self._run("warm", w, _EPS[1])
+            if fine["return_status"] in _CONVERGED:
+                self.eps_final = _EPS[1]
+                return w_fine, fine
+        self.eps_final = _EPS[0]
         return w, stats
 
     def _run(self, kind: str, w0: np.ndarray, eps: float) -> tuple[np.ndarray, dict]:
@@ -558,6 +567,7 @@ class _NLP:
 
 
 _CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+_EPS = (5e-3, 1e-4)  # kink smoothing of the NLP, as a fraction of the elastic distortion
 _WARM = {
     "ipopt.mu_strategy": "monotone",
     "ipopt.mu_init": 1e-4,
@@ -906,8 +916,9 @@ def _from_start(
     extra: list = []
     scens = _linearised(problem, free, s0, _scenarios(problem, exact0))
     best = None
+    method = problem.method
     for _ in range(max_rounds):
-        nlp = _NLP(problem, free, scens, backoff, options)
+        nlp = _NLP(replace(problem, method=method), free, scens, backoff, options)
         w, stats = nlp.solve(nlp.guess(s0), fallback=fallback and options is None)
         s = np.clip(w[: len(free)], 0.0, 1.0)
         values = _values(problem, free, s)
@@ -942,9 +953,13 @@ def _from_start(
             break  # neither a new timing nor a back-off helps a problem IPOPT cannot solve
         changed = _exchange(problem, scens, exact, extra) or _states_moved(scens, exact, s)
         if not (short or changed):
-            # Only with every worst timing seen and the horizon long enough is an exceeded
-            # limit the smooth model's error, which backing off corrects.
-            changed = _back_off(problem, exact, backoff)
+            # With every worst timing seen and the horizon long enough, a disagreement of
+            # the NLP with the exact run is the discretisation's (refine the mesh, up to
+            # 4 times) or else the smooth model's error (back off the exceeded limit).
+            if not _figures_agree(cand) and method.intervals < 4 * problem.method.intervals:
+                method, changed = replace(method, intervals=2 * method.intervals), True
+            else:
+                changed = _back_off(problem, exact, backoff)
         if not (changed or short):
             break
         scens = _linearised(problem, free, s, _scenarios(problem, exact, extra))
@@ -1059,6 +1074,10 @@ def _agrees(problem: Sizing, cand) -> bool:
     all constraints met (a maximum over all cases would let one case hide another's)."""
     if cand["violation"] > 1e-9 or cand["stats"]["return_status"] not in _CONVERGED:
         return False
+    return _figures_agree(cand)
+
+
+def _figures_agree(cand) -> bool:
     for i, e in enumerate(cand["exact"]):
         stroke, peak = cand["nlp_cases"][i]
         if abs(e.peak - peak) > 5e-3 * e.peak or abs(e.stroke - stroke) > 1e-3:
