@@ -430,10 +430,10 @@ class _Linear:
         ``z`` (K, n): (4, K)."""
         coef = (z @ self.series).reshape(len(z), 4, _ORDER + 1)
         out = np.empty((4, len(z)))
-        out[:2] = np.einsum("krn,kn->rk", coef[:, :2], sigma[:, None] ** _DEGREES)
+        out[:2] = (coef[:, :2] @ (sigma[:, None] ** _DEGREES)[:, :, None])[:, :, 0].T
         weights = sigma[:, None, None] ** (_HANKEL + 1) * _INV_HANKEL  # ∫₀^σ s^(n+m) ds
-        out[2:] = np.einsum("kn,knm,krm->rk", coef[:, 1], weights, coef[:, 2:])
-        out[2:] *= self.h
+        gain = coef[:, 1:2] @ weights @ coef[:, 2:].transpose(0, 2, 1)  # (K, 1, 2)
+        out[2:] = self.h * gain[:, 0].T
         return out
 
 
