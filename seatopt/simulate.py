@@ -29,7 +29,7 @@ from scipy.integrate import DOP853, OdeSolution
 from scipy.optimize import brentq
 
 from .backend import SCALAR, Frozen
-from .pulses import Pulse
+from .pulses import Pulse, Record
 from .seats import ForceLaw
 from .units import G0, parse
 
@@ -363,7 +363,10 @@ class _Linear:
     integrated term by term.
     """
 
-    def __init__(self, aff: _Affine, m: float, g_w: float, form, span: float):
+    @classmethod
+    def of_form(cls, aff: _Affine, m: float, g_w: float, form, span: float) -> _Linear:
+        """The mode on a segment of span ``span`` where the pulse has the closed form
+        ``form``: z = (x, ẋ, 1, t, sin ψ₁, cos ψ₁, …)."""
         c0, c1, sines = form
         n = 4 + 2 * len(sines)
         mat = np.zeros((n, n))
@@ -379,9 +382,34 @@ class _Linear:
             mat[1, i] = load[i] = amp
             mat[i, i + 1], mat[i + 1, i] = omega, -omega
             rate = max(rate, abs(omega))  # M is block triangular: its spectrum is the union
-        self.sines, self.mat, self.n = sines, mat, n
-        self.h = span / _MIN_STEPS if rate == 0.0 else min(span / _MIN_STEPS, _THETA / rate)
-        taylor = _powers(mat * self.h, _ORDER) * _INV_FACTORIAL[:, None, None]
+        h = span / _MIN_STEPS if rate == 0.0 else min(span / _MIN_STEPS, _THETA / rate)
+        lin = cls(mat, load, aff, m, h)
+        lin.sines = sines
+        return lin
+
+    @classmethod
+    def of_samples(cls, aff: _Affine, m: float, g_w: float, spacing: float) -> _Linear:
+        """The mode under a sampled record, linear between samples ``spacing`` apart:
+        z = (x, ẋ, 1, a, ȧ), the record's value and slope (reset at every sample).  A
+        sample interval is a whole number of steps."""
+        fx, fv, f0 = aff.force
+        mat = np.zeros((5, 5))
+        mat[0, 1] = 1.0
+        mat[1, :4] = (-fx / m, -fv / m, g_w - f0 / m, 1.0)
+        mat[3, 4] = 1.0
+        load = np.array([0.0, 0.0, g_w, 1.0, 0.0])
+        rate = math.sqrt(abs(fx) / m) + abs(fv) / m
+        substeps = max(1, math.ceil(rate * spacing / _THETA))
+        lin = cls(mat, load, aff, m, spacing / substeps)
+        lin.substeps = substeps
+        return lin
+
+    def __init__(self, mat: np.ndarray, load: np.ndarray, aff: _Affine, m: float, h: float):
+        n = len(mat)
+        fx, fv, f0 = aff.force
+        self.sines, self.substeps = (), 1
+        self.mat, self.n, self.h = mat, n, h
+        taylor = _powers(mat * h, _ORDER) * _INV_FACTORIAL[:, None, None]
         self.taylor = taylor
         # (n, (N+1)·n): z @ by_state gives the Taylor coefficients of z(σ), flattened
         self.by_state = taylor.transpose(2, 0, 1).reshape(n, -1)
@@ -404,6 +432,25 @@ class _Linear:
         if len(self._powers) <= size:
             self._powers = _powers(self.phi, max(size, 2 * (len(self._powers) - 1), 1))
         return self._powers[: size + 1]
+
+    @property
+    def substep_powers(self) -> np.ndarray:
+        """I, Φ, …, Φ^(substeps − 1): from a sample to each step start in its interval."""
+        return self.powers(self.substeps - 1)
+
+    def interval_chain(self, xv0: np.ndarray, inputs: np.ndarray) -> np.ndarray:
+        """(x, ẋ) at the samples: (x, ẋ)ᵢ₊₁ = A (x, ẋ)ᵢ + B wᵢ with A, B the blocks of the
+        transition matrix over one interval and wᵢ = (1, aᵢ, ȧᵢ) the rows of ``inputs``;
+        the sequential recurrence, in floats.  Returns (len(inputs) + 1, 2)."""
+        phi = self.powers(self.substeps)[-1]
+        (a00, a01), (a10, a11) = phi[:2, :2].tolist()
+        forced = (inputs @ phi[:2, 2:].T).tolist()
+        x, v = float(xv0[0]), float(xv0[1])
+        out = [(x, v)]
+        for u0, u1 in forced:
+            x, v = a00 * x + a01 * v + u0, a10 * x + a11 * v + u1
+            out.append((x, v))
+        return np.array(out)
 
     def start(self, t0: float, y0) -> np.ndarray:
         z = np.empty(self.mat.shape[0])
@@ -519,48 +566,62 @@ _NO_TIMES = np.empty(0)
 _NO_STATES = np.empty((0, 4))
 
 
-def _closed_solve(lin: _Linear, t0: float, t1: float, y0, events) -> _Solution:
-    """The closed-form counterpart of :func:`_dop853`: the same events, with the same
-    semantics (a crossing in the event's direction; roots in time order; the first
-    terminal root ends the run), on the steps of :class:`_Linear`.
+def _event_rows(lin: _Linear, events) -> tuple[np.ndarray, np.ndarray]:
+    """The events as rows on the state z (every one is linear in z), and their directions."""
+    evs = np.zeros((len(events), lin.n))
+    evs[:, :3] = [ev.row for ev in events]
+    evs += np.outer([ev.acc for ev in events], lin.mat[1])
+    return evs, np.array([float(ev.direction) for ev in events])
+
+
+def _search(lin: _Linear, starts, evs, direction, events, s_last: float):
+    """The event roots in steps from the states ``starts`` (the last one of fraction
+    ``s_last``), in time order, up to the first terminal one: [(step, σ, event)], and
+    whether one stopped the run.
 
     Every step's event functions are polynomials (their Taylor series): a step can hold a
     root only where |g(0)| ≤ Σₙ₌₁ |cₙ|, the bound of the change over the step, and only
     those steps are searched, so a double crossing inside a step is not missed.
     """
+    series = (starts @ lin.by_state).reshape(len(starts), _ORDER + 1, lin.n)
+    coef = series @ evs.T  # (steps, N+1, events): the events' Taylor coefficients
+    spread = np.abs(coef[:, 1:]).sum(axis=1)
+    rows, cols = np.nonzero(np.abs(coef[:, 0]) <= spread)  # steps that may hold a root
+    if not rows.size:
+        return [], False
+    s_end = np.where(rows == len(starts) - 1, s_last, 1.0)
+    sig = _crossings(coef[rows, :, cols], direction[cols], s_end)
+    found = sorted(
+        (r, s_r, i)
+        for r, s_r, i in zip(rows.tolist(), sig.tolist(), cols.tolist(), strict=True)
+        if s_r == s_r  # not NaN
+    )  # in time order
+    for k, (_, _, i) in enumerate(found):
+        if events[i].terminal:
+            return found[: k + 1], True
+    return found, False
+
+
+def _closed_solve(lin: _Linear, t0: float, t1: float, y0, events, z=None) -> _Solution:
+    """The closed-form counterpart of :func:`_dop853`: the same events, with the same
+    semantics (a crossing in the event's direction; roots in time order; the first
+    terminal root ends the run; see :func:`_search`), on the steps of :class:`_Linear`,
+    from the state ``z`` (default: from t0 and y0)."""
     h = lin.h
-    z = lin.start(t0, y0)
-    evs = np.zeros((len(events), lin.n))
-    evs[:, :3] = [ev.row for ev in events]
-    evs += np.outer([ev.acc for ev in events], lin.mat[1])
-    direction = np.array([float(ev.direction) for ev in events])
+    z = lin.start(t0, y0) if z is None else z
+    evs, direction = _event_rows(lin, events)
     n_full = max(1, math.ceil((t1 - t0) / h - 1e-9)) - 1
     end = (t1 - t0) / h - n_full  # σ of the last step
-    grid, hits, stop, done = [], [], False, 0
+    grid, hits, done = [], [], 0
     while True:
         size = min(_CHUNK if done else _FIRST_CHUNK, n_full - done)
         chunk = lin.powers(size) @ z  # z, Φz, …, Φ^size z: the starts of the steps
         last = done + size == n_full  # then the chunk's last step is the one to t1
         starts = chunk if last else chunk[:size]
-        series = (starts @ lin.by_state).reshape(len(starts), _ORDER + 1, lin.n)
-        coef = series @ evs.T  # (steps, N+1, events): the events' Taylor coefficients
-        spread = np.abs(coef[:, 1:]).sum(axis=1)
-        rows, cols = np.nonzero(np.abs(coef[:, 0]) <= spread)  # steps that may hold a root
-        if rows.size:
-            s_end = np.where(last & (rows == size), end, 1.0)
-            sig = _crossings(coef[rows, :, cols], direction[cols], s_end)
-            found = sorted(
-                (r, s_r, i)
-                for r, s_r, i in zip(rows.tolist(), sig.tolist(), cols.tolist(), strict=True)
-                if s_r == s_r  # not NaN
-            )  # in time order
-            for r, s_r, i in found:
-                hits.append((done + r, s_r, i))
-                if events[i].terminal:
-                    stop = True
-                    grid.append(starts[: r + 1])
-                    break
+        found, stop = _search(lin, starts, evs, direction, events, end if last else 1.0)
+        hits += [(done + r, s_r, i) for r, s_r, i in found]
         if stop:
+            grid.append(starts[: found[-1][0] + 1])
             break
         grid.append(starts)
         if last:
@@ -568,6 +629,39 @@ def _closed_solve(lin: _Linear, t0: float, t1: float, y0, events) -> _Solution:
             break
         z, done = chunk[size], done + size
     return _closed_solution(lin, t0, t1, np.concatenate(grid), hits, y0, len(events), stop)
+
+
+# Sample intervals propagated at once by the sampled-record path (one piece each).
+_RECORD_CHUNK = 256
+
+
+def _sampled_solve(lin: _Linear, rec, t0: float, t1: float, y0, events) -> _Solution:
+    """A mode under a sampled record (times ``rec.t`` evenly ``rec.dt`` apart, values
+    ``rec.a``, slopes ``rec.slope``), from t0 to at most t1: the rest of a sample interval
+    if t0 is inside one; else up to _RECORD_CHUNK whole intervals at once, by the
+    recurrence (x, ẋ)ᵢ₊₁ = A (x, ẋ)ᵢ + B (1, aᵢ, ȧᵢ) of the interval's transition matrix
+    (see :meth:`_Linear.interval_chain`); a run shorter than t1 ends with status 0 and
+    the caller resumes it."""
+    i = min(int(math.floor((t0 - rec.t[0]) / rec.dt + 1e-9)), len(rec.t) - 2)
+    t_i = rec.t[0] + i * rec.dt
+    t_next = t_i + rec.dt
+    if t0 > t_i + 1e-9 * rec.dt or t1 < t_next - 1e-9 * rec.dt:  # part of one interval
+        t_end = min(t1, t_next)
+        z = np.array([y0[0], y0[1], 1.0, rec.a[i] + rec.slope[i] * (t0 - t_i), rec.slope[i]])
+        return _closed_solve(lin, t0, t_end, y0, events, z=z)
+    count = min(_RECORD_CHUNK, int(math.floor((t1 - t_i) / rec.dt + 1e-9)), len(rec.t) - 1 - i)
+    inputs = np.column_stack([np.ones(count), rec.a[i : i + count], rec.slope[i : i + count]])
+    xv = lin.interval_chain(np.asarray(y0[:2], dtype=float), inputs)[:-1]
+    heads = np.column_stack([xv, inputs])  # the state at each interval's start
+    starts = np.einsum("sij,lj->lsi", lin.substep_powers, heads).reshape(-1, lin.n)
+    evs, direction = _event_rows(lin, events)
+    found, stop = _search(lin, starts, evs, direction, events, 1.0)
+    if stop:
+        grid, hits = starts[: found[-1][0] + 1], found
+    else:  # the end of the last step, the next sample
+        grid, hits = starts, found + [(len(starts) - 1, 1.0, -1)]
+    t_end = t_i + count * rec.dt
+    return _closed_solution(lin, t_i, t_end, grid, hits, y0, len(events), stop)
 
 
 def _closed_solution(lin: _Linear, t0, t1, grid, hits, y0, n_events, stop) -> _Solution:
@@ -593,6 +687,30 @@ def _closed_solution(lin: _Linear, t0, t1, grid, hits, y0, n_events, stop) -> _S
         t_ev[i], y_ev[i] = np.array([t_hit[j] for j in idx]), y_hit[:, idx].T
     dense = _ClosedDense(lin, t, grid, y[2, :k], y[3, :k])
     return _Solution(t, y, t_ev, y_ev, 1 if stop else 0, dense)
+
+
+@dataclass(frozen=True)
+class _Samples:
+    """An evenly sampled record on a segment: sample times t (s), spacing dt, values a and
+    the slopes of the interpolant (m/s², m/s³)."""
+
+    t: np.ndarray
+    dt: float
+    a: np.ndarray
+    slope: np.ndarray
+
+
+def _even_record(pulse: Pulse, seg: tuple[float, float]) -> _Samples | None:
+    """The record acting alone on the segment, if its samples are evenly spaced (to 1e-9)."""
+    part = pulse.on(*seg)
+    if not isinstance(part, Record) or part.time.size < 3:
+        return None
+    t = part.time + part.start
+    steps = np.diff(t)
+    dt = float(t[-1] - t[0]) / (t.size - 1)
+    if np.max(np.abs(steps - dt)) > 1e-9 * dt:
+        return None
+    return _Samples(t, dt, part.values, np.diff(part.values) / dt)
 
 
 def _merge_close(times: list[float]) -> list[float]:
@@ -718,6 +836,7 @@ class _Runner:
         self.model = model
         self.closed = closed
         self.form = None  # the pulse's closed form on the current segment
+        self.record = None  # or the evenly sampled record acting on it
         self.segment = (0.0, 0.0)
         self._linear: dict = {}  # (affine rows, segment) -> _Linear
         seat = model.seat
@@ -811,7 +930,7 @@ class _Runner:
         # force peaks there), except after the pulse, where the first maximum of the
         # distortion sets the end of the run.  On the elastic branch of a hysteretic law
         # the unloading line is the loading line, so unloading there changes nothing.
-        free = self.form is not None and not post
+        free = (self.form is not None or self.record is not None) and not post
         loading = seat.hysteretic and mode.loading
         elastic = not any(mode.signs[: self.model.n_backbone])
         if loading and not (free and elastic):
@@ -894,6 +1013,7 @@ class _Runner:
         if seg != self.segment:
             self.segment = seg
             self.form = self.model.pulse.closed_form(*seg)
+            self.record = None if self.form is not None else _even_record(self.model.pulse, seg)
 
     def _left_for_good(self) -> bool:
         """Weightless, out of contact and moving away after the pulse: nothing more happens."""
@@ -904,14 +1024,18 @@ class _Runner:
         )
 
     def _solve(self, aff: _Affine, t0: float, t1: float, events, max_step: float, dense: bool):
-        if self.form is not None:
+        if self.form is not None or self.record is not None:
             key = (id(aff), self.segment)  # affine rows are cached by the model: ids hold
             lin = self._linear.get(key)
-            if lin is None:
+            m, g_w = self.model.m, self.model.g_w
+            if lin is None and self.form is not None:
                 span = self.segment[1] - self.segment[0]
-                lin = _Linear(aff, self.model.m, self.model.g_w, self.form, span)
-                self._linear[key] = lin
-            return _closed_solve(lin, t0, t1, self.state, events)
+                lin = self._linear[key] = _Linear.of_form(aff, m, g_w, self.form, span)
+            elif lin is None:
+                lin = self._linear[key] = _Linear.of_samples(aff, m, g_w, self.record.dt)
+            if self.form is not None:
+                return _closed_solve(lin, t0, t1, self.state, events)
+            return _sampled_solve(lin, self.record, t0, t1, self.state, events)
         sol = _dop853(
             self._rhs(aff, t0, t1),
             t0,
@@ -1000,7 +1124,13 @@ class _Runner:
 
             if (z(t0) > 0.0) != mode.signs[j]:
                 continue  # started on the other side: a tie at the mode start, not a miss
-            t_root = brentq(z, t0, t1, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+            # the first of the piece's points beyond the kink, and the point before it (a
+            # piece may run along the kink, z = 0, before it leaves: the root is where)
+            z_k = row[0] * piece.y[0] + row[1] * piece.y[1] + row[2]
+            tol = _tolerance(row, self.state)
+            k = int(np.argmax(((z_k > 0.0) != mode.signs[j]) & (np.abs(z_k) > tol)))
+            lo = float(piece.t[k - 1]) if k > 0 else t0
+            t_root = brentq(z, lo, float(piece.t[k]), xtol=1e-15, rtol=4 * np.finfo(float).eps)
             if first is None or t_root < first[0]:
                 first = (t_root, j)
         if first is None:

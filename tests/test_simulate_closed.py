@@ -240,3 +240,56 @@ def test_turning_point_inside_one_step_is_found():
 def test_unknown_method_is_refused():
     with pytest.raises(ValueError, match="method must be one of"):
         simulate(Elastic(k=_k(10)), pulses.half_sine("10 g", "0.1 s"), method="euler")
+
+
+# ------------------------------------------------------------------------- long records
+
+
+def _long_record(n: int, start: float = 0.0) -> pulses.Record:
+    """A crash-like record: a sine-squared base with a 150 Hz ripple and a dwell at zero
+    before it, evenly sampled (n > 256 samples: a long record, corners only at its ends)."""
+    t = np.linspace(0.0, 0.2, n)
+    a = 20 * G * np.sin(np.pi * np.clip(t - 0.01, 0.0, None) / 0.19) ** 2
+    return pulses.Record(t, a * (1 + 0.3 * np.sin(2 * np.pi * 150 * t)), start=start)
+
+
+_RECORD_SEATS = {
+    "elastic-plastic": (ElasticPlastic(k=_k(11.5), strength=18 * G * M, break_at=0.3), False),
+    "damped, weight": (Elastic(k=_k(9.0), damping_ratio=0.3), True),
+    "stiff crushable": (Crushable(crush_force=15 * G * M, stroke=0.1, k=5e7), False),
+    "duplex, slack": (Duplex(k1=_k(20), preload=6 * G * M, k2=_k(5), slack=0.01), False),
+}
+
+
+@pytest.mark.parametrize("name", list(_RECORD_SEATS))
+def test_long_record_in_closed_form_matches_dop853_restarted_at_every_sample(name, monkeypatch):
+    """A long evenly sampled record is propagated interval by interval in closed form; the
+    reference is DOP853 (rtol 1e-12) restarted at every sample, so that no kink of the
+    interpolant falls inside one of its steps (a long record normally gives it corners
+    only at the ends).  Agreement to 1e-8 (observed: 1e-10 on 25 random records)."""
+    seat, weight = _RECORD_SEATS[name]
+    rec = _long_record(300, start=0.005)
+    fast = simulate(seat, rec, mass=M, weight=weight)
+    monkeypatch.setattr(pulses.Record, "_ALL_CORNERS", 10**9)
+    ref = simulate(seat, rec, mass=M, weight=weight, method="dop853", rtol=1e-12)
+    assert [e.kind for e in fast.events] == [e.kind for e in ref.events]
+    for a, b in zip(fast.events, ref.events, strict=True):
+        assert a.t == pytest.approx(b.t, abs=1e-8)
+    assert fast.peak == pytest.approx(ref.peak, rel=1e-8)
+    assert fast.max_stroke == pytest.approx(ref.max_stroke, rel=1e-8)
+    assert abs(fast.work[-1] - ref.work[-1]) <= 1e-8 * np.max(np.abs(ref.work))
+    assert fast.energy_residual() < 1e-9
+
+
+def test_unevenly_sampled_long_record_is_integrated_numerically():
+    """Samples not evenly spaced: no interval recurrence, DOP853 steps the record (at the
+    median spacing), exactly as with ``method="dop853"``: the same peak and stroke, both
+    reached while the record acts (after it, the default path is in closed form)."""
+    rec = _long_record(400)
+    t = rec.time.copy()
+    t[1:-1] += 0.2 * np.diff(t)[:-1] * np.sin(np.arange(t.size - 2.0))  # jitter
+    uneven = pulses.Record(t, np.asarray(rec(t)))
+    seat = ElasticPlastic(k=_k(11.5), strength=18 * G * M, break_at=0.3)
+    a = simulate(seat, uneven, mass=M)
+    b = simulate(seat, uneven, mass=M, method="dop853")
+    assert a.peak == b.peak and a.max_stroke == b.max_stroke  # the same integration
