@@ -16,6 +16,8 @@ import json
 import statistics
 import time
 
+import numpy as np
+
 from seatopt import pulses, seats, simulate
 
 MASS = 90.718474
@@ -73,6 +75,31 @@ def _case(seat, pulse, repeats: int, numerical_repeats: int) -> dict:
     }
 
 
+def _long_record(samples: int = 10_001) -> pulses.Record:
+    """A measured-like record: 0.2 s at 50 kHz, a sine-squared 20 g base with a 180 Hz
+    ripple (a long record: corners only at its ends)."""
+    t = np.linspace(0.0, 0.2, samples)
+    a = 20 * G * np.sin(np.pi * t / 0.2) ** 2 * (1 + 0.3 * np.sin(2 * np.pi * 180 * t))
+    return pulses.Record(t, a, name="synthetic 10k-sample record")
+
+
+def _record_case(seat, repeats: int) -> dict:
+    """The same seat through a 10,001-sample record: closed form per sample interval
+    against DOP853 stepping at the sample spacing (one run: it takes seconds)."""
+    rec = _long_record()
+    fast = [_timed(seat, rec, "auto") for _ in range(repeats)]
+    slow_dt, _, ref = _timed(seat, rec, "dop853")
+    tr = fast[-1][2]
+    return {
+        "samples": int(rec.time.size),
+        "median_ms": 1e3 * statistics.median(f[0] for f in fast),
+        "numerical_ms": 1e3 * slow_dt,
+        "peak_rel_diff_vs_numerical": abs(tr.peak - ref.peak) / ref.peak,
+        "stroke_rel_diff_vs_numerical": abs(tr.max_stroke - ref.max_stroke) / ref.max_stroke,
+        "energy_residual": tr.energy_residual(),
+    }
+
+
 def run(repeats: int = 40, numerical_repeats: int = 10) -> dict:
     seat = _seat()
     cases = {}
@@ -91,6 +118,7 @@ def run(repeats: int = 40, numerical_repeats: int = 10) -> dict:
         "target_ms": TARGET_MS,
         "target_met": all(c["meets_target"] for c in cases.values()),
         "cases": cases,
+        "long_record": _record_case(seat, repeats=5),
     }
 
 
