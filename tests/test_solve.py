@@ -4,9 +4,9 @@ import math
 
 import numpy as np
 import pytest
+from bruteforce import brute_force
 
-from seatopt import pulses, seats
-from seatopt.simulate import simulate
+from seatopt import pulses
 from seatopt.solve import Axis, LoadCase, Sizing, Var, solve
 
 M = 90.718474
@@ -51,9 +51,10 @@ def test_velocity_step_into_crushable_absorber_known_optimum():
 def test_worked_example_pulse_against_brute_force_grid():
     """Least peak of an elastic–plastic seat (plateau = strength) with 1 ft of stroke in the
     80 ft/s transport pulse, over strength 8–40 g and f_n 3–30 Hz: the optimiser's verified
-    answer must be within 1 % of the best feasible point of a dense grid evaluated by the
-    exact simulator (and, being verified, not below what the grid allows by more than the
-    grid's resolution)."""
+    answer must be within 1 % of the best grid point of a brute-force search by the exact
+    simulator (tests/bruteforce.py: the least feasible strength on a 28-point f_n grid,
+    refined), and, being verified, not below the refined optimum by more than its
+    resolution (1e-4)."""
     pulse = pulses.table_i("transport", 80)
     axis = Axis(
         "longitudinal",
@@ -68,39 +69,23 @@ def test_worked_example_pulse_against_brute_force_grid():
         objective="peak_g",
     )
     result = solve(problem)
-    best = math.inf
-    for f_n in np.linspace(3.0, 30.0, 28):
-        k = seats.stiffness_from_frequency(f_n, M)
-        for a_g in np.linspace(8.0, 40.0, 161):
-            tr = simulate(seats.ElasticPlastic(k=k, strength=a_g * G * M), pulse, mass=M)
-            if tr.max_stroke <= 0.3048:
-                best = min(best, tr.peak_g)
-                break  # a stronger seat at this f_n only raises the peak
+    best = brute_force(problem)
     assert result.status == "optimal"
-    assert result.objective["value"] <= best * 1.01
+    assert best.value * (1 - 1e-4) <= result.objective["value"] <= best.grid_value * 1.01
 
 
 @pytest.mark.slow
 def test_min_mass_crushable_against_brute_force_grid():
-    """The shipped least-mass vertical absorber against a brute-force grid of exact
+    """The shipped least-mass vertical absorber against a brute-force search of exact
     simulations over the same box (crush force 5–20 g, bottoming stroke 2–8 in), keeping the
-    designs that meet 20 g, 8 in and do not bottom: the optimiser's verified mass must be
-    within 1 % of the grid's best."""
+    designs that meet 20 g, 8 in and do not bottom (tests/bruteforce.py: the least feasible
+    crush force on a 28-point stroke grid, refined): the optimiser's verified mass must be
+    within 1 % of the best grid point, and not below the refined optimum by more than its
+    resolution (1e-4)."""
     from seatopt.problem import build_sizing, load_sizing
 
     sizing = build_sizing(load_sizing("problems/min-mass-vertical-crushable.toml"))
     result = solve(sizing)
     assert result.status == "optimal"
-    case = sizing.load_cases[0]
-    best = math.inf
-    for stroke in np.linspace(2, 8, 13) * 0.0254:
-        for a_g in np.linspace(5.0, 20.0, 151):
-            f_c = a_g * G * M
-            seat = seats.Crushable(crush_force=f_c, stroke=stroke, k=1e7)
-            tr = simulate(seat, case.pulse, mass=M, weight=True)
-            if tr.bottomed or tr.peak > 20 * G or tr.max_stroke > 8 * 0.0254:
-                continue
-            mass = 2.0 + 1e-4 * f_c + seat.post_elastic_energy(stroke) / 2e4
-            best = min(best, mass)
-            break  # a larger crush force at this stroke only adds mass
-    assert result.objective["value"] <= best * 1.01
+    best = brute_force(sizing)
+    assert best.value * (1 - 1e-4) <= result.objective["value"] <= best.grid_value * 1.01

@@ -1,0 +1,114 @@
+"""Every shipped sizing problem (problems/min-*.toml) is a regression case with its optimum
+pinned, and the optimiser's answer is held to a brute-force search (issue 4: "within 1 % of
+a dense brute-force grid search over the same design space, the grid evaluated by the exact
+simulator").
+
+The pinned optima are brute-force figures: :func:`bruteforce.brute_force` (exact simulations
+only, no part of seatopt.solve) run on each file as shipped; docs/shipped-problems.md lists
+each with its design space and search.  Each slow test recomputes the brute force, so a
+pinned value that no longer matches the exact simulator (a changed problem file, pulse
+preset or simulator) fails too.
+
+Tolerances:
+
+- the optimiser's verified objective at most 1 % above the brute-force optimum (the
+  issue's rule), and not below it by more than 1e-4 relative: the brute force resolves its
+  optimum to about 2e-5 (bisection of the force to 1e-5 of its range, Brent searches around
+  the best local minima of its grid), and a verified answer further below would be a design
+  the exact simulator rejects at a secondary timing the solver did not check;
+- the recomputed brute-force optimum equal to the pinned one within 1e-4 relative (the same
+  computation; the margin covers integrator round-off);
+- the optimiser's objective within 1 % of the pinned optimum (the 1 % rule again, for the
+  fast case that does not recompute the brute force).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+from bruteforce import brute_force
+
+from seatopt.problem import build_sizing, load_sizing
+from seatopt.solve import solve
+
+PROBLEMS = Path(__file__).resolve().parent.parent / "problems"
+G = 9.80665
+M = 90.718474  # kg, 200 lb
+
+
+@dataclass(frozen=True)
+class Pinned:
+    """A shipped problem's brute-force optimum (objective unit: g or kg) and the options
+    its search needs (see :func:`bruteforce.profile_minimum`)."""
+
+    value: float
+    options: dict | None = None
+
+
+# Brute-force optima, computed by tests/bruteforce.py's brute_force on the shipped files
+# (exact simulator only; docs/shipped-problems.md lists the grids and the optimal designs).
+# Objective units: g for min-peak-*, kg for min-mass-*.  Default search: a 28-point grid of
+# the non-force parameter, the least feasible force at each (16-level scan, bisection to
+# 1e-5 of the force range), Brent searches around the three best grid minima.
+PINNED: dict[str, Pinned] = {
+    # Table I, least peak with 1 ft (elastic-plastic, strength x f_n box); 750-1600 runs each.
+    "min-peak-transport-50.toml": Pinned(8.749268),  # at 19.48 Hz, 7784 N
+    "min-peak-transport-80.toml": Pinned(15.372070),  # at 29.28 Hz
+    "min-peak-transport-130.toml": Pinned(22.853760),  # at 19.25 Hz
+    "min-peak-transport-180.toml": Pinned(23.000977),  # at 29.53 Hz
+    "min-peak-cargo-50.toml": Pinned(5.411758),  # at 26.47 Hz
+    "min-peak-cargo-80.toml": Pinned(8.328903),  # at 24.24 Hz
+    "min-peak-cargo-130.toml": Pinned(11.031815),  # at 22.17 Hz
+    "min-peak-cargo-180.toml": Pinned(11.152023),  # at 21.82 Hz
+    "min-peak-cfr25-562-test2.toml": Pinned(7.766663),  # at 22.89 Hz, 170 lb dummy
+    # Duplex: 25 x 25 grid of preload x soft frequency and three 9 x 9 zooms (743 runs).
+    "min-peak-duplex-transport-50.toml": Pinned(12.165843),  # preload 8.65 g, soft 2 Hz
+    # Worst secondary timing: the full search (28 f_n x 17 timings, 24368 runs) and the
+    # test's cheaper one (10 f_n x 9 timings, 10882 runs) agree: 30 Hz (the bound), 16401 N.
+    "min-peak-worked-example.toml": Pinned(18.435547, {"points": 10, "timings": 9}),
+    "min-mass-vertical-crushable.toml": Pinned(3.754110),  # 8 in stroke (bound), 15935 N
+    # Axis by axis (exact: the axes share nothing), the base once; the longitudinal case's
+    # second deceleration scanned in 0.05 g steps above the first's bound (7623 runs).
+    # Longitudinal 16727 N (18.80 g) at 23.59 Hz, the second deceleration deciding the
+    # stroke (0.1315 m after the first, 0.3048 m after the second); lateral 9605 N at
+    # 14.98 Hz; vertical as min-mass-vertical-crushable.
+    "min-mass-three-axis.toml": Pinned(7.667150, {"fine_step": 0.05 * G * M}),
+}
+
+FAST_CASE = "min-peak-cargo-50.toml"  # solves in 2.5 s (idle machine): the default run's case
+
+
+def _solve(name: str):
+    sizing = build_sizing(load_sizing(PROBLEMS / name))
+    return sizing, solve(sizing)
+
+
+def test_every_shipped_sizing_problem_has_a_pinned_optimum():
+    shipped = sorted(p.name for p in PROBLEMS.glob("min-*.toml"))
+    assert shipped == sorted(PINNED), "pin the brute-force optimum of each new problem"
+
+
+def test_fast_shipped_case_reaches_its_pinned_optimum():
+    """One shipped problem in the default run: optimal, verified, within 1 % of its pinned
+    brute-force optimum (and not below it by more than the brute force's resolution)."""
+    _, result = _solve(FAST_CASE)
+    pinned = PINNED[FAST_CASE].value
+    assert result.status == "optimal" and result.verified
+    assert pinned * (1 - 1e-4) <= result.objective["value"] <= pinned * 1.01
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", sorted(PINNED))
+def test_shipped_problem_against_brute_force(name: str):
+    sizing, result = _solve(name)
+    pinned = PINNED[name]
+    best = brute_force(sizing, **(pinned.options or {}))
+    assert math.isfinite(best.value), "the brute force found no feasible design"
+    assert best.value == pytest.approx(pinned.value, rel=1e-4)
+    assert result.status == "optimal" and result.verified, result.message
+    value = result.objective["value"]
+    assert value <= best.value * 1.01, (value, best)
+    assert value >= best.value * (1 - 1e-4), (value, best)
