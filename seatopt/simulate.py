@@ -5,13 +5,29 @@
 (g_w = g with the occupant's weight on, vertical axis; 0 otherwise).  The force law is
 piecewise linear, so the right-hand side is smooth inside a *mode*: a fixed branch of every
 kink of the law (:class:`seatopt.backend.Frozen`), a fixed loading/unloading state of a
-hysteretic seat, and a time segment between the pulse's corners.  Each mode is integrated by
-``solve_ivp`` (DOP853) with an event on every switching function: yield, knee and bottoming
-kinks, contact and separation, loading → unloading (ẋ = 0) and reloading (x = x_max),
-break, and the pulse corners bound the segments.  At an event the simulator restarts in the
-new mode, so no kink is smeared.  Extra non-terminal events catch every local maximum of
-the force and of the distortion, so ``peak_g`` and ``max_stroke`` are exact to the
-integrator's tolerance, not to a sampling grid.
+hysteretic seat, and a time segment between the pulse's corners.  Inside a mode the
+equation is linear with constant coefficients, and every switching function is linear in
+the state: yield, knee and bottoming kinks, contact and separation, loading → unloading
+(ẋ = 0) and reloading (x = x_max), break; the pulse corners bound the segments.  At an
+event the simulator restarts in the new mode, so no kink is smeared.  Extra non-terminal
+events catch every local maximum of the force and of the distortion, so ``peak_g`` and
+``max_stroke`` are exact, not sampled.
+
+A mode is propagated in one of two ways (``simulate(method=...)``):
+
+- in closed form (default), wherever the pulse has one on the segment: every preset pulse
+  is c0 + c1·t + Σ A sin(Ωt + φ) between corners (:meth:`seatopt.pulses.Pulse.closed_form`)
+  and an evenly sampled record is linear between samples.  The mode, with the pulse's
+  terms as extra states, is an autonomous linear system ż = M z; it is stepped by the
+  exact transition matrix exp(Mh), with the exponential's Taylor series as each step's
+  dense output (exact to round-off).  The event functions are polynomials on each step:
+  steps where a root is possible (by a bound on the polynomial's change) are searched, so a
+  root is found even where the function does not change sign over the step (a turning
+  point and back), which lets turning points pass without ending the mode.  The work and
+  viscous dissipation are integrated term by term on the same series.
+- numerically: ``solve_ivp``'s DOP853, stepped directly, at ``rtol`` (where no closed form
+  exists, as on an unevenly sampled long record, and on request: the independent check of
+  the closed form in the tests), stopping at every turning point.
 
 Energies are tracked in the floor frame: the work of the inertial (and weight) load
 W = ∫ m(a + g_w) ẋ dt is a quadrature state, and W + U₀ = ½mẋ² + U + D_p + D_v, with U
@@ -460,13 +476,6 @@ class _Linear:
             z[4 + 2 * k], z[5 + 2 * k] = math.sin(psi), math.cos(psi)
         return z
 
-    def event_row(self, ev: _Ev) -> np.ndarray:
-        row = np.zeros(self.mat.shape[0])
-        row[:3] = ev.row
-        if ev.acc:
-            row += ev.acc * self.mat[1]
-        return row
-
     def at(self, z: np.ndarray, sigma: float) -> np.ndarray:
         """The state at a fraction ``sigma`` of a step from state ``z``."""
         coef = (z @ self.by_state).reshape(_ORDER + 1, self.n)
@@ -642,7 +651,7 @@ def _sampled_solve(lin: _Linear, rec, t0: float, t1: float, y0, events) -> _Solu
     recurrence (x, ẋ)ᵢ₊₁ = A (x, ẋ)ᵢ + B (1, aᵢ, ȧᵢ) of the interval's transition matrix
     (see :meth:`_Linear.interval_chain`); a run shorter than t1 ends with status 0 and
     the caller resumes it."""
-    i = min(int(math.floor((t0 - rec.t[0]) / rec.dt + 1e-9)), len(rec.t) - 2)
+    i = min(max(int(math.floor((t0 - rec.t[0]) / rec.dt + 1e-9)), 0), len(rec.t) - 2)
     t_i = rec.t[0] + i * rec.dt
     t_next = t_i + rec.dt
     if t0 > t_i + 1e-9 * rec.dt or t1 < t_next - 1e-9 * rec.dt:  # part of one interval
@@ -798,9 +807,10 @@ def simulate(
         the run).
     method : {"auto", "dop853"}
         ``"auto"``: every mode on a pulse segment with a closed form (every preset pulse, a
-        short record) is propagated in closed form (the matrix exponential of the mode's
-        linear system, exact to round-off); DOP853 integrates the rest (a long record).
-        ``"dop853"``: DOP853 everywhere, at ``rtol`` (the independent check of the first).
+        record, evenly sampled or short) is propagated in closed form (the matrix
+        exponential of the mode's linear system, exact to round-off); DOP853 integrates
+        the rest (an unevenly sampled long record, a long record summed with other
+        pulses).  ``"dop853"``: DOP853 everywhere, at ``rtol`` (the independent check).
 
     Returns
     -------
