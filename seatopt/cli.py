@@ -120,6 +120,8 @@ def _result_json(result) -> dict:
 
 
 def _print_solution(title: str, sizing, result) -> None:
+    from .solve import worth_text
+
     print(f"{title}\n")
     obj = result.objective or {}
     print(
@@ -157,10 +159,7 @@ def _print_solution(title: str, sizing, result) -> None:
             f" mm, beyond elastic {lc['post_elastic_energy_J']:.0f} J{when}"
         )
     for a in result.get("active") or []:
-        if a["per"] == "m":
-            worth = f"{a['d_objective_per_inch']:+.4g} {a['unit']} per inch"
-        else:
-            worth = f"{a['d_objective_per_g']:+.4g} {a['unit']} per g"
+        worth = worth_text(a)
         print(
             f"  active            {a['constraint']} ({a['axis']}): relaxing it is worth "
             f"{worth} (multiplier {a['multiplier']:.4g})"

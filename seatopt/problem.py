@@ -340,6 +340,7 @@ class AxisSpec(_Strict):
     damping_ratio: float = Field(default=0.0, ge=0, lt=1)
     stroke_limit: Length | None = Field(default=None, gt=0)
     peak_limit: Accel | None = Field(default=None, gt=0)
+    dri_limit: float | None = Field(default=None, gt=0)
 
 
 class LoadCaseSpec(_Strict):
@@ -485,6 +486,7 @@ def build_sizing(problem: SizingProblem):
                 params,
                 stroke_limit=spec.stroke_limit or _DEFAULT_STROKE[name],
                 peak_limit=peak,
+                dri_limit=spec.dri_limit,
                 hardening=spec.hardening,
                 stiffness=spec.stiffness,
                 slack=spec.slack,

@@ -35,10 +35,22 @@ from scipy.optimize import OptimizeResult
 
 from . import pulses, seats
 from .backend import is_symbolic
+from .dri import dri as dri_index
+from .dri import spine_response
 from .simulate import simulate
 from .transcribe import Collocation, Scenario, transcribe
 
-__all__ = ["Var", "Axis", "LoadCase", "MassModel", "Sizing", "SizingResult", "solve", "FAMILIES"]
+__all__ = [
+    "Var",
+    "Axis",
+    "LoadCase",
+    "MassModel",
+    "Sizing",
+    "SizingResult",
+    "solve",
+    "worth_text",
+    "FAMILIES",
+]
 
 G0 = 9.80665
 
@@ -70,7 +82,8 @@ class Axis:
     """One axis of the seat: its family and parameters (floats fixed, :class:`Var` free).
 
     ``stroke_limit`` is the space available (m), ``peak_limit`` the occupant tolerance
-    (m/s², or None).  ``plateau`` defaults to the strength, ``break_stroke`` to never.
+    (m/s², or None), ``dri_limit`` a limit on the Dynamic Response Index (or None).
+    ``plateau`` defaults to the strength, ``break_stroke`` to never.
     """
 
     name: str
@@ -78,6 +91,7 @@ class Axis:
     params: dict[str, float | Var]
     stroke_limit: float
     peak_limit: float | None = None
+    dri_limit: float | None = None  # Dynamic Response Index (seatopt.dri), vertical axes
     hardening: float = 0.0
     stiffness: float = 1.0e7  # crushable onset stiffness
     slack: float = 0.0
@@ -251,6 +265,7 @@ class _Exact:
     t_stroke: float  # when the largest stroke is reached (for the horizon)
     kinks: dict = field(default_factory=dict)  # timing -> kink times of that run
     windows: dict = field(default_factory=dict)  # timing -> [_Window] of that run
+    dri: float = 0.0  # the largest DRI over the timings (0 unless the axis limits it)
 
 
 @dataclass(frozen=True)
@@ -294,7 +309,8 @@ def _windows(pulse: pulses.Pulse, tr) -> list[_Window]:
 
 
 def _exact_case(problem: Sizing, values: dict, case: LoadCase, sweep: int) -> _Exact:
-    runs = [(start, _run(problem, values, case, start)) for start in _timings(case, sweep)]
+    dri_on = problem.axis(case.axis).dri_limit is not None
+    runs = [(start, _run(problem, values, case, start, dri_on)) for start in _timings(case, sweep)]
     i_pk = max(range(len(runs)), key=lambda i: runs[i][1].peak)
     i_st = max(range(len(runs)), key=lambda i: runs[i][1].max_stroke)
     top = runs[i_st][1]
@@ -309,7 +325,12 @@ def _exact_case(problem: Sizing, values: dict, case: LoadCase, sweep: int) -> _E
         t_stroke=float(top.t[int(np.argmax(top.x))]),
         kinks={start: tuple(e.t for e in tr.events) for start, tr in runs},
         windows={start: _windows(_scenario_pulse(case, start), tr) for start, tr in runs},
+        dri=max(_dri(tr, problem.g) for _, tr in runs) if dri_on else 0.0,
     )
+
+
+def _dri(tr, g: float) -> float:
+    return dri_index(tr.t, tr.occupant, g)
 
 
 def _objective_value(problem: Sizing, values: dict, exact: list[_Exact]) -> float:
@@ -346,6 +367,8 @@ def _violation(problem: Sizing, exact: list[_Exact]) -> float:
         )
         if axis.peak_limit is not None:
             worst = max(worst, e.peak / axis.peak_limit - 1.0)
+        if axis.dri_limit is not None:
+            worst = max(worst, e.dri / axis.dri_limit - 1.0)
     return max(worst, 0.0)
 
 
@@ -433,6 +456,7 @@ class _NLP:
                 t0=sc.t0,
                 x0=x0,
                 x_max=x_max,
+                dri=axis.dri_limit is not None,
             )
             tr = transcribe(seat, scen, problem.method, theta)
             self.trajs.append(tr)
@@ -448,6 +472,9 @@ class _NLP:
             if axis.peak_limit is not None:
                 cut = backoff.get(("peak limit", case.axis), 0.0)
                 add(tr.decel / axis.peak_limit, -np.inf, 1.0 - cut, ("peak limit", case.axis))
+            if tr.dri is not None:
+                cut = backoff.get(("DRI", case.axis), 0.0)
+                add(tr.dri / axis.dri_limit, -np.inf, 1.0 - cut, ("DRI", case.axis))
             if ("break", axis.name) in design:
                 gap = (tr.stroke - design[("break", axis.name)]) / axis.stroke_limit
                 add(gap, -np.inf, 0.0, ("no break", case.axis))
@@ -468,7 +495,11 @@ class _NLP:
         self._solvers: dict[str, ca.Function] = {}
         self.n_free = n
         self.peak_scale = peak_scale
-        outputs = [y for t in self.trajs for y in (t.stroke, t.decel)]
+        outputs = [
+            y
+            for t in self.trajs
+            for y in (t.stroke, t.decel, ca.MX(0) if t.dri is None else t.dri)
+        ]
         self._outputs = ca.Function("out", [self.w, eps], outputs)
         self.eps_final = _EPS[0]
 
@@ -525,7 +556,8 @@ class _NLP:
         if problem.objective == "peak_g":
             parts.append([peak / self.peak_scale])
         for tr, t in zip(trajs, self.trajs, strict=True):
-            parts.append(t.guess(tr.t, tr.x))
+            spine = spine_response(tr.t, tr.occupant) if t.dri is not None else None
+            parts.append(t.guess(tr.t, tr.x, spine))
         return np.concatenate(parts)
 
     def solve(self, w0: np.ndarray, fallback: bool = True) -> tuple[np.ndarray, dict]:
@@ -555,14 +587,15 @@ class _NLP:
         stats["f"] = float(sol["f"])
         return np.array(sol["x"]).ravel(), stats
 
-    def figures(self, w: np.ndarray) -> dict[int, tuple[float, float]]:
-        """The NLP's own largest stroke (m) and peak (m/s²) of each load case, over its
-        scenarios."""
-        out: dict[int, tuple[float, float]] = {}
+    def figures(self, w: np.ndarray) -> dict[int, tuple[float, float, float]]:
+        """The NLP's own largest stroke (m), peak (m/s²) and DRI (0 if not modelled) of
+        each load case, over its scenarios."""
+        out: dict[int, tuple[float, float, float]] = {}
         values = self._outputs(w, self.eps_final)
-        for sc, stroke, decel in zip(self.scens, values[::2], values[1::2], strict=True):
-            s_old, p_old = out.get(sc.case, (-math.inf, -math.inf))
-            out[sc.case] = (max(s_old, float(ca.mmax(stroke))), max(p_old, float(ca.mmax(decel))))
+        for k, sc in enumerate(self.scens):
+            new = [float(ca.mmax(values[3 * k + j])) for j in range(3)]
+            old = out.get(sc.case, (-math.inf,) * 3)
+            out[sc.case] = tuple(max(a, b) for a, b in zip(old, new, strict=True))
         return out
 
 
@@ -1009,8 +1042,10 @@ def _exact_case_at(problem: Sizing, values: dict, case: LoadCase, start) -> list
     return _windows(_scenario_pulse(case, start), _run(problem, values, case, start))
 
 
-def _run(problem: Sizing, values: dict, case: LoadCase, start: float | None):
-    """The exact simulation of a design on a load case at one secondary timing."""
+def _run(problem: Sizing, values: dict, case: LoadCase, start: float | None, fine=False):
+    """The exact simulation of a design on a load case at one secondary timing; ``fine``
+    adds a 0.2 ms output grid, for the spine model's input (the occupant deceleration is
+    smooth between events but not linear)."""
     axis = problem.axis(case.axis)
     seat = axis.seat(values[axis.name], problem.mass, 1e-4)
     return simulate(
@@ -1020,6 +1055,7 @@ def _run(problem: Sizing, values: dict, case: LoadCase, start: float | None):
         weight=case.weight,
         v0=case.v0,
         g=problem.g,
+        dt_out=2e-4 if fine else None,
     )
 
 
@@ -1079,10 +1115,19 @@ def _agrees(problem: Sizing, cand) -> bool:
 
 def _figures_agree(cand) -> bool:
     for i, e in enumerate(cand["exact"]):
-        stroke, peak = cand["nlp_cases"][i]
+        stroke, peak, dri = cand["nlp_cases"][i]
         if abs(e.peak - peak) > 5e-3 * e.peak or abs(e.stroke - stroke) > 1e-3:
             return False
+        if abs(e.dri - dri) > _DRI_AGREEMENT * e.dri:
+            return False
     return True
+
+
+# The spine model integrates the occupant deceleration, whose smooth and exact forms differ
+# most where the DRI is made: at a crush onset and at the edge of bottoming (an optimum
+# that uses its whole stroke touches it).  Measured: 0.6 % on the shipped vertical
+# absorber at ε = 1e-4, against 0.002 % at the exact trajectory's own state.
+_DRI_AGREEMENT = 1e-2
 
 
 def _exchange(problem: Sizing, scens: list[_Scen], exact: list[_Exact], extra: list) -> bool:
@@ -1119,6 +1164,10 @@ def _back_off(problem: Sizing, exact: list[_Exact], backoff: dict) -> bool:
         if axis.peak_limit is not None and e.peak > axis.peak_limit:
             key = ("peak limit", axis.name)
             backoff[key] = backoff.get(key, 0.0) + 1.2 * (e.peak / axis.peak_limit - 1) + 1e-5
+            changed = True
+        if axis.dri_limit is not None and e.dri > axis.dri_limit:
+            key = ("DRI", axis.name)
+            backoff[key] = backoff.get(key, 0.0) + 1.2 * (e.dri / axis.dri_limit - 1) + 1e-5
             changed = True
     return changed
 
@@ -1158,6 +1207,7 @@ def _result(
                 "post_elastic_energy_J": e.post_elastic,
                 "worst_secondary_start_s": e.peak_start if case.worst else None,
                 "broke": e.broke,
+                "dri": e.dri if problem.axis(case.axis).dri_limit is not None else None,
             }
         )
     design = {a.name: {k: float(v) for k, v in values[a.name].items()} for a in problem.axes}
@@ -1217,6 +1267,11 @@ def _diagnosis(problem: Sizing, exact: list[_Exact]) -> dict:
                  "limit": axis.peak_limit / problem.g,
                  "excess": (e.peak - axis.peak_limit) / problem.g, "unit": "g"}
             )  # fmt: skip
+        if axis.dri_limit is not None and e.dri > axis.dri_limit:
+            violated.append(
+                {"constraint": "DRI", **where, "value": e.dri, "limit": axis.dri_limit,
+                 "excess": e.dri - axis.dri_limit, "unit": None}
+            )  # fmt: skip
         for kind, hit in (("no break", e.broke), ("no bottoming", e.bottomed)):
             if hit:
                 violated.append({"constraint": kind, **where, "unit": None})
@@ -1242,6 +1297,15 @@ def _diagnosis(problem: Sizing, exact: list[_Exact]) -> dict:
     }
 
 
+def worth_text(active: dict) -> str:
+    """What relaxing an active constraint (a row of ``SizingResult.active``) is worth."""
+    if active["per"] == "m":
+        return f"{active['d_objective_per_inch']:+.4g} {active['unit']} per inch"
+    if active["per"] == "DRI":
+        return f"{active['d_objective_d_limit']:+.4g} {active['unit']} per unit of DRI"
+    return f"{active['d_objective_per_g']:+.4g} {active['unit']} per g"
+
+
 def _active(problem: Sizing, cand) -> list[dict]:
     """Active constraints and what relaxing each is worth: d(objective)/d(limit).
 
@@ -1260,7 +1324,19 @@ def _active(problem: Sizing, cand) -> list[dict]:
         if abs(lam_sum) < 1e-8 or kind in ("peak", "plateau ≤ strength"):
             continue  # the epigraph's own multiplier is 1; the ordering is not a limit
         axis = problem.axis(axis_name)
-        if kind == "peak limit":
+        if kind == "DRI":
+            per_unit = -lam_sum * scale / axis.dri_limit
+            out.append(
+                {
+                    "constraint": kind,
+                    "axis": axis_name,
+                    "multiplier": lam_sum,
+                    "d_objective_d_limit": per_unit,
+                    "per": "DRI",
+                    "unit": unit,
+                }
+            )
+        elif kind == "peak limit":
             per_si = -lam_sum * scale / axis.peak_limit
             out.append(
                 {

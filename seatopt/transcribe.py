@@ -26,6 +26,7 @@ import casadi as ca
 import numpy as np
 
 from .backend import Smooth
+from .dri import OMEGA, ZETA
 from .pulses import Pulse
 from .seats import ForceLaw
 
@@ -79,6 +80,7 @@ class Scenario:
     t0: float = 0.0
     x0: float | None = None
     x_max: float | None = None
+    dri: bool = False  # carry the spine model's (δ, δ′) and output DRI (seatopt.dri)
 
 
 @dataclass
@@ -94,7 +96,8 @@ class TrajectoryNLP:
     times: np.ndarray  # the evaluation points' times
     nodes: np.ndarray  # mesh node times
     node_x: ca.MX  # distortion at the nodes (m), for warm starts and plots
-    guess: Callable[[np.ndarray, np.ndarray], np.ndarray]  # (t, x) samples -> w0
+    guess: Callable[..., np.ndarray]  # (t, x[, spine δ]) samples -> w0
+    dri: ca.MX | None = None  # ω²δ/g at every evaluation point, if the scenario asks
 
 
 def mesh(pulse: Pulse, t_end: float, intervals: int, knots=(), t0: float = 0.0) -> np.ndarray:
@@ -153,6 +156,10 @@ def _dynamics(seat: ForceLaw, sc: Scenario):
         if memory:
             grow = SMOOTH.ramp(v, width_v) * SMOOTH.step(x - x_m, seat.smoothing)
             dz.append(grow / xs)
+        if sc.dri:
+            # The spine model driven by F/m, δ in units of g/ω² and δ′ of g/ω: O(DRI).
+            d, d_rate = z[-2], z[-1]
+            dz += [OMEGA * d_rate, (f / sc.mass / sc.g - 2 * ZETA * d_rate - d) * OMEGA]
         return ca.vertcat(*dz), f / sc.mass
 
     return rhs
@@ -167,7 +174,13 @@ def _initial_state(seat: ForceLaw, sc: Scenario) -> list:
     z = [x0 / sc.x_scale, sc.v0 / sc.v_scale]
     if seat.hysteretic and sc.memory:
         z.append(x0 / sc.x_scale)
+    if sc.dri:  # the spine at rest, statically compressed by the weight if it is on
+        z += [1.0 if sc.weight else 0.0, 0.0]
     return z
+
+
+def _states(seat: ForceLaw, sc: Scenario) -> int:
+    return 2 + (seat.hysteretic and sc.memory) + 2 * sc.dri
 
 
 def _theta(theta):
@@ -189,7 +202,7 @@ def transcribe(seat: ForceLaw, sc: Scenario, method=None, theta=None) -> Traject
     """
     method = Collocation() if method is None else method
     nodes = mesh(sc.pulse, sc.t_end, method.intervals, sc.knots, sc.t0)
-    nz = 3 if seat.hysteretic and sc.memory else 2
+    nz = _states(seat, sc)
     th_sx, th_mx = _theta(theta)
     rhs = _dynamics(seat, sc)
     z0 = ca.Function("z0", [th_sx], [ca.vertcat(*_initial_state(seat, sc))])(th_mx)
@@ -240,10 +253,13 @@ def _collocation(rhs, nz, z0, nodes, sc: Scenario, degree, th_sx, th_mx) -> Traj
     node_x = ca.vertcat(z0[0], w[nz * (degree - 1), :].T) * sc.x_scale
     t_eval = times.ravel(order="F")
 
-    def guess(t_s: np.ndarray, x_s: np.ndarray) -> np.ndarray:
-        return _guess_from_samples(t_s, x_s, t_eval, nz, sc)
+    def guess(t_s: np.ndarray, x_s: np.ndarray, spine=None) -> np.ndarray:
+        return _guess_from_samples(t_s, x_s, t_eval, nz, sc, spine)
 
-    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess)
+    dri = None
+    if sc.dri:  # the spine state δ, already in DRI units, at every collocation point
+        dri = ca.vec(w[[j * nz + nz - 2 for j in range(degree)], :])
+    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, dri)
 
 
 def _shooting(rhs, nz, z0, nodes, sc: Scenario, substeps, th_sx, th_mx) -> TrajectoryNLP:
@@ -282,13 +298,14 @@ def _shooting(rhs, nz, z0, nodes, sc: Scenario, substeps, th_sx, th_mx) -> Traje
     t_eval = t_out.ravel(order="F")
     node_x = ca.vertcat(z0[0], w[0, :].T) * sc.x_scale
 
-    def guess(t_s: np.ndarray, x_s: np.ndarray) -> np.ndarray:
-        return _guess_from_samples(t_s, x_s, nodes[1:], nz, sc)
+    def guess(t_s: np.ndarray, x_s: np.ndarray, spine=None) -> np.ndarray:
+        return _guess_from_samples(t_s, x_s, nodes[1:], nz, sc, spine)
 
-    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess)
+    dri = ca.vec(w[nz - 2, :]) if sc.dri else None  # at the nodes only
+    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, dri)
 
 
-def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess) -> TrajectoryNLP:
+def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, dri) -> TrajectoryNLP:
     n = w.numel()
     return TrajectoryNLP(
         w=w,
@@ -301,14 +318,22 @@ def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess) -> Traject
         nodes=nodes,
         node_x=node_x,
         guess=guess,
+        dri=dri,
     )
 
 
-def _guess_from_samples(t_s, x_s, at, nz, sc: Scenario) -> np.ndarray:
-    """Initial guess for the trajectory variables from a (t, x) sample of a simulation."""
+def _guess_from_samples(t_s, x_s, at, nz, sc: Scenario, spine=None) -> np.ndarray:
+    """Initial guess for the trajectory variables from a (t, x) sample of a simulation and,
+    for a scenario with the spine model, (t, δ, δ′) samples of its response (SI)."""
     x = np.interp(at, t_s, x_s)
     v = np.gradient(x, at) if at.size > 1 else np.zeros_like(x)
     cols = [x / sc.x_scale, v / sc.v_scale]
-    if nz == 3:
+    if sc.memory and nz - 2 * sc.dri == 3:
         cols.append(np.maximum.accumulate(x) / sc.x_scale)
+    if sc.dri:
+        t_d, delta, rate = spine if spine is not None else (at, 0 * at, 0 * at)
+        cols += [
+            np.interp(at, t_d, delta) * OMEGA**2 / sc.g,
+            np.interp(at, t_d, rate) * OMEGA / sc.g,
+        ]
     return np.column_stack(cols).ravel()
