@@ -30,12 +30,12 @@ lint: $(STAMP)
 charts: $(STAMP)
 	$(BIN)/seatopt charts --out reports/naca1332
 
-## Regenerate the report of every shipped sizing problem (reports/<problem>/), in 2 processes.
+## Regenerate the report of every shipped sizing problem (reports/<problem>/): 8-point fronts, 2 processes.
 reports: $(STAMP)
 	@failed=""; for p in problems/*.toml; do \
 	  if $(BIN)/python -c "import sys; from seatopt.problem import is_sizing; sys.exit(not is_sizing(sys.argv[1]))" $$p; then \
 	    echo "== $$p"; \
-	    $(BIN)/seatopt report $$p --out reports/$$(basename $$p .toml) --workers 2 || failed="$$failed $$p"; \
+	    $(BIN)/seatopt report $$p --out reports/$$(basename $$p .toml) --workers 2 --points 8 || failed="$$failed $$p"; \
 	  fi; \
 	done; test -z "$$failed" || { echo "make reports: failed:$$failed"; exit 1; }
 

@@ -3,9 +3,10 @@
 The target (issue 6): the front in under 30 s with 2 workers, and at least 1.7 times
 faster with 2 workers than with 1, measured in the same run.  The problem is the shipped
 least-peak problem (Table I transport 80 ft/s, elastic–plastic seat), the front peak g
-against stroke, 30 stroke limits from 0.3 to 1.5 times its 1 ft.  Also measured: the same
-front with every point solved cold (no warm starts), with 2 workers, and how far apart
-the fronts are (largest difference in peak g at the same stroke limit).
+against stroke, 30 stroke limits over the default range (0.5 to 1.5 times its 1 ft).
+Also measured: the same front with every point solved cold (no warm starts), with 2
+workers, and how far apart the fronts are (largest difference in peak g at the same
+stroke limit).  Wall times include starting the worker processes.
 
 Prints one JSON object.  Run: ``.venv/bin/python benchmarks/bench_pareto.py [--points N]``.
 """

@@ -182,7 +182,7 @@ def front_spec(
     points : int
         Number of ε values (≥ 2).
     lo, hi : float, optional
-        The range of ε, SI.  Default: 0.3–1.5 times the axis's stroke limit for a stroke,
+        The range of ε, SI.  Default: 0.5–1.5 times the axis's stroke limit for a stroke,
         0.75–1.5 times the smallest peak limit of the swept axes for a peak.
 
     Raises
@@ -230,7 +230,7 @@ def _default_range(sizing: Sizing, swept: str, axes, lo, hi) -> tuple[float, flo
     chosen = [sizing.axis(a) for a in axes]
     if swept == "stroke":
         ref = chosen[0].stroke_limit
-        return (0.3 * ref if lo is None else lo), (1.5 * ref if hi is None else hi)
+        return (0.5 * ref if lo is None else lo), (1.5 * ref if hi is None else hi)
     peaks = [a.peak_limit for a in chosen if a.peak_limit is not None]
     if not peaks:
         raise ValueError(

@@ -445,7 +445,13 @@ def _gap_blocks(sizing: Sizing, record: dict) -> list[Block]:
             "The least peak occupant deceleration any seat — passive, hysteretic or active — "
             "can give within the stroke available (a linear program over force histories, "
             "`seatopt.bounds`, 0.1 ms steps; the secondary pulse at its given start, one "
-            "member of its family, so a lower bound for the worst start too).",
+            "member of its family, so a lower bound for the worst start too)."
+            + (
+                " The optimum minimises the mass, not the peak: the gap says how much "
+                "deceleration the lighter seat costs."
+                if sizing.objective == "mass"
+                else ""
+            ),
         ),
         Block(
             "table",
@@ -462,7 +468,7 @@ def _gap_blocks(sizing: Sizing, record: dict) -> list[Block]:
     return blocks
 
 
-def _front_blocks(front, png: bytes, limit: dict | None) -> list[Block]:
+def _front_blocks(front, png: bytes, limit: dict | None, design: list) -> list[Block]:
     from .pareto import _display, _split
 
     spec = front.spec
@@ -478,12 +484,22 @@ def _front_blocks(front, png: bytes, limit: dict | None) -> list[Block]:
     counts = ", ".join(f"{v} {k}" for k, v in front.counts().items())
     text = (
         f"{len(front.points)} points ({counts}) by the epsilon-constraint method: minimum "
-        f"{spec.objective} for each limit on {spec.swept}, each point started from its "
-        f"nearest finished neighbour and verified by the exact simulator; {front.wall_s:.0f} s "
-        f"wall on {front.workers}. Data: `pareto.csv`, `pareto.json` (with the designs)."
+        f"{spec.objective} for each limit on {spec.swept}, each point started from the "
+        "design of a verified point with a tighter limit (a feasible start) and verified by "
+        f"the exact simulator; {front.wall_s:.0f} s wall on {front.workers}. Data: "
+        "`pareto.csv`, `pareto.json` (with the designs). The star is the problem's own "
+        "optimum."
     )
     if limit is not None and limit["kind"] == "curve":
         text += " The dashed curve is the least peak any seat can give with each stroke."
+    elif limit is not None:
+        text += " The dashed line is the physical limit on the swept quantity."
+    if design:
+        text += (
+            " The green markers are the report's design-chart seat (NACA Report 1332, "
+            "Figs. 15a–15b: 28 g, 11½ cps): where the report's method puts it, and its exact "
+            "simulation in this problem's pulse."
+        )
     return [
         Block("h2", "Pareto front"),
         Block("p", text),
@@ -607,7 +623,7 @@ def build_report(
             )
         )
     blocks += _active_blocks(record)
-    blocks += _front_blocks(front, (out / "pareto.png").read_bytes(), limit)
+    blocks += _front_blocks(front, (out / "pareto.png").read_bytes(), limit, design)
     blocks += _gap_blocks(sizing, record)
     write_atomic(out / "report.html", render_html(blocks, title))
     write_atomic(out / "README.md", render_markdown(blocks))

@@ -43,30 +43,44 @@ def _least_peak_g(stroke: float) -> float:
     return f / M / G
 
 
-def test_front_of_a_velocity_step_matches_the_closed_form():
-    """Four stroke limits, one worker: each verified point lies on the closed-form front.
+def _check_closed_form(front, rel: float) -> None:
+    for p in front.points:
+        exact = _least_peak_g(p["limit"])
+        assert p["mark"] == "front" and p["verified"], p
+        assert p["y"] == pytest.approx(exact, rel=rel)
+        assert p["y"] >= exact * (1 - 1e-6)  # no seat beats the closed form
+        assert p["x"] <= p["limit"] * (1 + 1e-9)
 
-    Tolerance 0.5 %: the solver's verified optimum sits at or above the root by its
-    back-off margin (the exact stroke may not exceed the limit); a warm-started point was
-    measured 0.2 % above it, a cold one 0.02 %.  Never below the root (1e-6 for
-    round-off): no seat beats the closed form.  The points after the first start from
-    their lower neighbour's design (the chain of one worker).
+
+def test_front_of_a_velocity_step_matches_the_closed_form():
+    """Three stroke limits, one worker, every point cold: each verified point lies on the
+    closed-form front.  Tolerance 0.2 %, the solver's own known-optimum tolerance
+    (tests/test_solve.py: the verified optimum sits at or above the root by the back-off
+    margin); never below the root (1e-6 for round-off).  The files carry every point with
+    its design.
     """
+    sizing = _step_problem()
+    spec = pareto.front_spec(sizing, "stroke", "peak_g", 3, 0.12, 0.36)
+    front = pareto.pareto(sizing, spec, starts=3, sweep=21, warm=False)
+    assert [p["index"] for p in front.points] == [0, 1, 2]
+    assert [p["warm_start_from"] for p in front.points] == [None, None, None]
+    _check_closed_form(front, 2e-3)
+    rows = front.to_csv().splitlines()
+    assert len(rows) == 4 and "vertical.crush_force_N" in rows[0]
+    data = front.to_json()
+    assert data["complete"] and data["points"][2]["record"]["design"]["vertical"]["crush_force"]
+
+
+@pytest.mark.slow
+def test_warm_started_front_of_a_velocity_step_matches_the_closed_form():
+    """The same front warm-started (the default): four limits, one worker, each point after
+    the first from its lower neighbour.  Tolerance 0.5 %: a warm-started point was
+    measured 0.2 % above the root (the solver's back-off margin), a cold one 0.02 %."""
     sizing = _step_problem()
     spec = pareto.front_spec(sizing, "stroke", "peak_g", 4, 0.12, 0.36)
     front = pareto.pareto(sizing, spec, starts=3, sweep=21)
-    assert [p["index"] for p in front.points] == [0, 1, 2, 3]
     assert [p["warm_start_from"] for p in front.points] == [None, 0, 1, 2]
-    for p in front.points:
-        exact = _least_peak_g(p["limit"])
-        assert p["mark"] == "front" and p["verified"]
-        assert p["y"] == pytest.approx(exact, rel=5e-3)
-        assert p["y"] >= exact * (1 - 1e-6)
-        assert p["x"] <= p["limit"] * (1 + 1e-9)
-    rows = front.to_csv().splitlines()
-    assert len(rows) == 5 and "vertical.crush_force_N" in rows[0]
-    data = front.to_json()
-    assert data["complete"] and data["points"][2]["record"]["design"]["vertical"]["crush_force"]
+    _check_closed_form(front, 5e-3)
 
 
 def test_dominated_and_failed_points_are_marked_not_dropped():
@@ -197,7 +211,7 @@ def test_front_spec_rules():
     assert spec.limits == pytest.approx((0.1, 0.2, 0.3))
     spec = pareto.front_spec(sizing, "mass", "peak_g", 3, 100.0, 200.0)
     assert (spec.objective, spec.swept) == ("mass", "peak_g")
-    assert pareto.front_spec(sizing, "stroke", "mass", 2).limits == pytest.approx((0.06, 0.3))
+    assert pareto.front_spec(sizing, "stroke", "mass", 2).limits == pytest.approx((0.1, 0.3))
     with pytest.raises(ValueError, match="--x: 'speed' is not a quantity"):
         pareto.front_spec(sizing, "speed", "peak_g", 3)
     with pytest.raises(ValueError, match="two different quantities"):
@@ -286,3 +300,32 @@ def test_cli_pareto_writes_csv_json_png(tmp_path):
     assert data["optimum"]["status"] == "optimal"
     assert (out / "pareto.png").stat().st_size > 10_000
     assert len((out / "pareto.csv").read_text().splitlines()) == 5
+
+
+def test_design_chart_point_is_the_reports_28_g_seat():
+    """The report's design (Figs. 15a-15b): a 28 g seat (report's g = 32 ft/s²) at 11½ cps.
+
+    Its method's point: peak = the strength, 28·32 ft/s² = 27.85 standard g; stroke = the
+    elastic distortion x_d = F_d/k = 28 g_r/(2π·11.5)² (k = (2πf_n)²m) plus E/F_d, with E
+    "about 900 ft-lb" in the report's text.  Tolerance 8 %: seatopt's Eq. 8b energy is
+    13.5 % above 900 ft-lb (its A_s is 49.6 g, the report's 48 g; reports/naca1332), which
+    moves the stroke by 6.5 %.  Its exact simulation: an elastic-plastic seat without
+    hardening yields at its strength in a 33 g pulse, so the peak is the strength (1e-6).
+    No design-chart point on a mass front.
+    """
+    from seatopt.problem import build_sizing, load_sizing
+
+    problem = load_sizing("problems/min-peak-transport-80.toml")
+    sizing = build_sizing(problem)
+    ours, exact = pareto.design_chart_points(
+        problem, sizing, pareto.front_spec(sizing, "stroke", "peak_g", 2)
+    )
+    g_r = 32 * 0.3048
+    f_d = 28 * g_r * M
+    x_d = 28 * g_r / (2 * math.pi * 11.5) ** 2
+    assert ours["peak_g"] == pytest.approx(28 * g_r / G, rel=1e-9)
+    assert ours["stroke_m"] == pytest.approx(x_d + 900 * 1.3558179483314004 / f_d, rel=0.08)
+    assert exact["peak_g"] == pytest.approx(28 * g_r / G, rel=1e-6)
+    assert exact["stroke_m"] > x_d
+    mass_front = pareto.front_spec(sizing, "stroke", "mass", 2)
+    assert pareto.design_chart_points(problem, sizing, mass_front) == []
