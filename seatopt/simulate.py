@@ -346,8 +346,8 @@ _CHUNK = 32
 _FIRST_CHUNK = 8  # most modes end within a few steps
 _HANKEL = np.add.outer(np.arange(_ORDER + 1), np.arange(_ORDER + 1))
 _INV_HANKEL = 1.0 / (_HANKEL + 1.0)  # ∫₀¹ σ^(n+m) dσ
-# (N+1)² -> 2N+1: sums the products of two series' coefficients into their product's
-_ANTIDIAG = (_HANKEL.reshape(-1, 1) == np.arange(2 * _ORDER + 1)).astype(float)
+_POWERS_1 = np.arange(1.0, 2 * _ORDER + 2)  # p + 1 for p = 0 … 2N
+_HANKEL_FLAT = _HANKEL.ravel()
 _DEGREES = np.arange(_ORDER + 1)
 _INV_FACTORIAL = 1.0 / np.array([math.factorial(j) for j in range(_ORDER + 1)], dtype=float)
 
@@ -487,9 +487,10 @@ class _Linear:
         coef = (z @ self.series).reshape(len(z), 4, _ORDER + 1)
         out = np.empty((4, len(z)))
         out[:2] = (coef[:, :2] @ (sigma[:, None] ** _DEGREES)[:, :, None])[:, :, 0].T
-        weights = sigma[:, None, None] ** (_HANKEL + 1) * _INV_HANKEL  # ∫₀^σ s^(n+m) ds
-        gain = coef[:, 1:2] @ weights @ coef[:, 2:].transpose(0, 2, 1)  # (K, 1, 2)
-        out[2:] = self.h * gain[:, 0].T
+        # the integrands' coefficients: products of the series of ẋ and of the loads
+        prod = (coef[:, 1:2, :, None] * coef[:, 2:, None, :]).reshape(len(z), 2, -1)
+        weights = (sigma[:, None] ** _POWERS_1 / _POWERS_1)[:, _HANKEL_FLAT]  # ∫₀^σ s^(n+m)
+        out[2:] = self.h * (prod @ weights[:, :, None])[:, :, 0].T
         return out
 
 
