@@ -321,6 +321,15 @@ _DEFAULT_STROKE = {"longitudinal": 0.3048, "lateral": 0.3048, "vertical": 0.2032
 _DEFAULT_PEAK_G = {"vertical": 20.0}
 
 
+class FamilySpec(_Strict):
+    """A strength–frequency family from static tests: a CSV (``natural frequency (Hz),
+    strength (lbf)`` columns, path relative to the problem file) or the two lists."""
+
+    csv: str | None = None
+    natural_frequency: list[Any] | None = None
+    strength: list[Any] | None = None
+
+
 class AxisSpec(_Strict):
     """One axis of a sizing problem: a force-law family, its parameters (fixed values or
     ``{min, max, initial}`` design variables) and the axis's limits."""
@@ -341,6 +350,7 @@ class AxisSpec(_Strict):
     stroke_limit: Length | None = Field(default=None, gt=0)
     peak_limit: Accel | None = Field(default=None, gt=0)
     dri_limit: float | None = Field(default=None, gt=0)
+    family: FamilySpec | None = None
 
 
 class LoadCaseSpec(_Strict):
@@ -441,6 +451,34 @@ def _param(value: Any, key: str, where: str, mass: float):
     return one(value, "")
 
 
+def _family(spec: FamilySpec, where: str, mass: float, source: str):
+    """The :class:`~seatopt.family.StrengthFamily` of an axis's ``family`` table."""
+    from .family import StrengthFamily
+
+    name = f"{where}.family"
+    if spec.csv is not None:
+        if spec.natural_frequency is not None or spec.strength is not None:
+            raise ValueError(f"{name}: give either csv or the two lists, not both")
+        path = Path(source).parent / spec.csv if source else Path(spec.csv)
+        return StrengthFamily.from_csv(path)
+    if spec.natural_frequency is None or spec.strength is None:
+        raise ValueError(f"{name}: give csv, or both natural_frequency and strength lists")
+    if len(spec.natural_frequency) != len(spec.strength):
+        raise ValueError(f"{name}: natural_frequency and strength must be lists of one length")
+    f = [
+        parse(v, "frequency", f"{name}.natural_frequency[{i}]")
+        for i, v in enumerate(spec.natural_frequency)
+    ]
+    forces = []
+    for i, v in enumerate(spec.strength):
+        try:
+            kind, number = force_or_g(v, None)
+        except ValueError as exc:
+            raise ValueError(f"{name}.strength[{i}]: {exc}") from None
+        forces.append(number * mass if kind == "acceleration" else number)
+    return StrengthFamily(f, forces, source=name)
+
+
 def build_sizing(problem: SizingProblem):
     """The :class:`solve.Sizing` a sizing problem file describes."""
     from .solve import FAMILIES, Axis, LoadCase, MassModel, Sizing
@@ -467,9 +505,10 @@ def build_sizing(problem: SizingProblem):
         ):
             if getattr(spec, key) is not None and key not in FAMILIES[spec.law]:
                 raise ValueError(f"{where}.{key}: not a parameter of a {spec.law} seat")
+        family = None if spec.family is None else _family(spec.family, where, mass, problem.source)
         required = {
             "elastic": ("natural_frequency",),
-            "elastic-plastic": ("strength", "natural_frequency"),
+            "elastic-plastic": ("natural_frequency",) + (() if family else ("strength",)),
             "duplex": ("natural_frequency", "preload", "soft_frequency"),
             "crushable": ("crush_force",),
         }[spec.law]
@@ -487,6 +526,7 @@ def build_sizing(problem: SizingProblem):
                 stroke_limit=spec.stroke_limit or _DEFAULT_STROKE[name],
                 peak_limit=peak,
                 dri_limit=spec.dri_limit,
+                family=family,
                 hardening=spec.hardening,
                 stiffness=spec.stiffness,
                 slack=spec.slack,

@@ -37,6 +37,7 @@ from . import pulses, seats
 from .backend import is_symbolic
 from .dri import dri as dri_index
 from .dri import spine_response
+from .family import StrengthFamily
 from .simulate import simulate
 from .transcribe import Collocation, Scenario, transcribe
 
@@ -92,6 +93,7 @@ class Axis:
     stroke_limit: float
     peak_limit: float | None = None
     dri_limit: float | None = None  # Dynamic Response Index (seatopt.dri), vertical axes
+    family: StrengthFamily | None = None  # strength follows the natural frequency
     hardening: float = 0.0
     stiffness: float = 1.0e7  # crushable onset stiffness
     slack: float = 0.0
@@ -101,6 +103,15 @@ class Axis:
         if self.law not in FAMILIES:
             raise ValueError(f"axis {self.name}: law must be one of {list(FAMILIES)}")
         unknown = set(self.params) - set(FAMILIES[self.law])
+        if self.family is not None:
+            if self.law != "elastic-plastic" or "strength" in self.params:
+                raise ValueError(
+                    f"axis {self.name}: a strength family sets an elastic-plastic seat's "
+                    "strength from its natural frequency: give no strength beside it"
+                )
+            f_n = self.params.get("natural_frequency")
+            if isinstance(f_n, Var):
+                self.family.check_bounds(f_n.lo, f_n.hi, f"axis {self.name}: natural_frequency")
         if unknown:
             raise ValueError(
                 f"axis {self.name}: {sorted(unknown)} are not parameters of a {self.law} "
@@ -116,7 +127,7 @@ class Axis:
             return seats.Elastic(k=k, smoothing=eps * 0.01, **common)
         if self.law == "elastic-plastic":
             k = (2 * math.pi * v["natural_frequency"]) ** 2 * mass
-            f_d = v["strength"]
+            f_d = self.family(v["natural_frequency"]) if self.family else v["strength"]
             return seats.ElasticPlastic(
                 k=k,
                 strength=f_d,
@@ -617,7 +628,7 @@ def _design_terms(problem: Sizing, values: dict, s_sx, eps_sx) -> dict:
         v = values[axis.name]
         seat = axis.seat(v, problem.mass, eps_sx)
         if axis.law == "elastic-plastic" and "plateau" in v:
-            terms[("plateau gap", axis.name)] = v["plateau"] - v["strength"]
+            terms[("plateau gap", axis.name)] = v["plateau"] - seat.strength
         if is_symbolic(seat.break_stroke) or math.isfinite(seat.break_stroke):
             terms[("break", axis.name)] = seat.break_stroke
         if axis.law == "crushable":
@@ -1214,6 +1225,8 @@ def _result(
     for a in problem.axes:
         seat = a.seat(values[a.name], problem.mass, 1e-4)
         design[a.name].update(stiffness=float(seat.stiffness))
+        if a.family is not None:
+            design[a.name].update(strength=float(seat.strength))
     return SizingResult(
         status=status,
         success=status == "optimal",
