@@ -834,13 +834,16 @@ def solve(
         if min(np.max(np.abs(s0 - t)) for t in tried) < _NEAR:
             continue  # the same basin as a start already tried
         probes += 1
-        probe = _from_start(problem, free, s0, exact0, sweep, 1, verbose, _PROBE)
+        # A probe runs on a coarse mesh: it only has to tell whether this basin is better.
+        coarse = replace(problem, method=replace(problem.method, intervals=_coarse(problem)))
+        probe = _from_start(coarse, free, s0, exact0, sweep, 1, verbose, _PROBE)
         tried.append(s0)
         if probe is None:
             continue
         tried.append(probe["s"])
         if best is None or (
-            probe["violation"] < 1e-3 and probe["objective"] < best["objective"] * (1 - 1e-4)
+            probe["violation"] < _PROBE_SLACK
+            and probe["objective"] < best["objective"] * (1 - 1e-4)
         ):
             again = (problem, free, probe["s"], probe["exact"], sweep, max_rounds, verbose)
             cand = _from_start(*again)
@@ -929,7 +932,17 @@ def _unsolved(problem: Sizing, free: list[_Free], row, why: str) -> dict:
 
 
 _NEAR = 0.1  # scaled distance below which two starts are taken to lie in one basin
-_PROBE = {"ipopt.max_iter": 120}  # a probe that needs more is not converging to anything good
+
+
+def _coarse(problem: Sizing) -> int:
+    return max(20, problem.method.intervals // 3)
+
+
+_PROBE = {"ipopt.max_iter": 40}
+# How far a coarse probe's design may miss a limit and still be pursued.  Measured on the
+# cargo 130 ft/s problem: a probe at 1.2 % over pointed to a basin whose full solve was
+# worse than the incumbent, at twice the cost of the whole solve; so only near-feasible.
+_PROBE_SLACK = 1e-3  # a probe that needs more is not converging to anything good
 
 
 def _scaled(free: list[_Free], design: dict) -> np.ndarray:
