@@ -425,16 +425,16 @@ class _Linear:
         fx, fv, f0 = aff.force
         self.sines, self.substeps = (), 1
         self.mat, self.n, self.h = mat, n, h
-        taylor = _powers(mat * h, _ORDER) * _INV_FACTORIAL[:, None, None]
-        self.taylor = taylor
+        taylor = _powers(mat * h, _ORDER)
+        taylor *= _INV_FACTORIAL[:, None, None]
         # (n, (N+1)·n): z @ by_state gives the Taylor coefficients of z(σ), flattened
         self.by_state = taylor.transpose(2, 0, 1).reshape(n, -1)
         px, pv, p0 = aff.powered
-        viscous = np.zeros(n)
-        viscous[:3] = (fx - px, fv - pv, f0 - p0)
-        # (n, 3·(N+1)): z @ series gives the coefficients of ẋ, m(a + g_w), F − e·[contact]
-        rows = np.stack([np.eye(n)[0], np.eye(n)[1], m * load, viscous])
-        series = np.matmul(rows, taylor)  # (N+1, 4, n)
+        rows = np.zeros((4, n))  # x, ẋ, m(a + g_w), F − e·[contact] as rows on z
+        rows[0, 0] = rows[1, 1] = 1.0
+        rows[2] = m * load
+        rows[3, :3] = (fx - px, fv - pv, f0 - p0)
+        series = rows @ taylor  # (N+1, 4, n)
         # z @ series: Taylor coefficients of x, ẋ, m(a + g_w) and F − e·[contact]
         self.series = series.transpose(2, 1, 0).reshape(n, -1)
         # over a whole step, the gains of W and D_v are quadratic forms z·S·z: (2, n, n)
