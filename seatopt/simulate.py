@@ -355,8 +355,9 @@ _INV_FACTORIAL = 1.0 / np.array([math.factorial(j) for j in range(_ORDER + 1)], 
 def _powers(a: np.ndarray, n: int) -> np.ndarray:
     """I, A, A², …, Aⁿ stacked, by doubling (about log₂ n batched products)."""
     out = np.empty((n + 1, *a.shape))
-    out[0] = np.eye(a.shape[0])
-    out[1] = a
+    out[0] = 0.0
+    out[0].flat[:: a.shape[0] + 1] = 1.0  # the identity
+    out[1:2] = a
     have = 1
     while have < n:
         take = min(have, n - have)
