@@ -165,6 +165,13 @@ def test_closed_form_agrees_with_dop853(
     shows at 1e-4 or worse.  Event times agree to 1e-6 s: a kink reached from rest on a
     pulse that starts with zero slope (a tie) is dated only to where the motion leaves
     round-off, ~1e-7 s; elsewhere they agree to ~1e-9 s.
+
+    Where the two have differed (outside these examples), the reference was wrong: DOP853
+    takes long steps where the solution is a polynomial (a crush plateau) and steps over a
+    velocity dip below zero shorter than a step, which the closed form's root search finds
+    (checked by integrating the plateau's ẋ directly; the dip case is pinned down by
+    :func:`test_turning_point_inside_one_step_is_found`).  The examples are derandomized,
+    so the set is fixed.
     """
     if weight and slack > 0:
         slack = 0.0  # the weight takes up a cushion's slack before the crash
