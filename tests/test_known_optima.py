@@ -201,7 +201,9 @@ def test_least_mass_linear_model_one_active_constraint_kkt():
         objective="mass",
         mass_model=MassModel(base=BASE, per_strength=a, per_stiffness=b),
     )
-    result = solve(problem)
+    # One start: the KKT point is the only stationary point (above), so further starts
+    # would only find it again.
+    result = solve(problem, starts=1)
     assert result.status == "optimal" and result.verified
     value = result.objective["value"]
     assert mass_star * (1 - 1e-6) <= value <= mass_star * (1 + 5e-4)
