@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.optimize import minimize_scalar
@@ -105,7 +105,8 @@ def force_law(axis: Axis, values: dict[str, float], mass: float) -> seats.ForceL
     p = {k: v for k, v in axis.params.items() if not isinstance(v, Var)} | values
     common = dict(slack=axis.slack, damping_ratio=axis.damping_ratio)
     if axis.law == "elastic":
-        return seats.Elastic(k=seats.stiffness_from_frequency(p["natural_frequency"], mass))
+        k = seats.stiffness_from_frequency(p["natural_frequency"], mass)
+        return seats.Elastic(k=k, **common)
     if axis.law == "elastic-plastic":
         return seats.ElasticPlastic(
             k=seats.stiffness_from_frequency(p["natural_frequency"], mass),
@@ -146,7 +147,7 @@ def case_figures(
     evenly spaced starts, then by a bounded Brent search between the neighbours of the best
     start (to 1e-5 s).
     """
-    if not case.worst:
+    if not (case.worst and isinstance(case.pulse, pulses.Composite)):  # no timing to choose
         tr = counter.run(seat, case.pulse, case, mass, g)
         return Figures(tr.peak, tr.max_stroke, tr.broke or tr.bottomed)
     runs: dict[float, object] = {}
@@ -205,15 +206,15 @@ def _prefix(case: LoadCase) -> LoadCase:
     """The load case cut to its first deceleration (a relaxation: the figures of a run's
     first part never exceed those of the whole run)."""
     if isinstance(case.pulse, pulses.Sequence):
-        return LoadCase(case.name, case.axis, case.pulse.pulses[0], case.worst, case.weight)
+        return replace(case, pulse=case.pulse.pulses[0])
     return case
 
 
 class _AxisEvaluator:
     """Exact feasibility and objective of designs of one axis."""
 
-    def __init__(self, problem: Sizing, axis: Axis):
-        self.problem, self.axis = problem, axis
+    def __init__(self, problem: Sizing, axis: Axis, timings: int = 17):
+        self.problem, self.axis, self.timings = problem, axis, timings
         self.cases = [c for c in problem.load_cases if c.axis == axis.name]
         self.counter = _Counter()
         self._memo: dict = {}  # the profile's refinement revisits its designs
@@ -237,7 +238,10 @@ class _AxisEvaluator:
             return None  # an inconsistent corner of the box (stroke inside the elastic onset)
         cases = [_prefix(c) for c in self.cases] if relaxed else self.cases
         p = self.problem
-        return [case_figures(seat, c, p.mass, p.g, self.counter, with_peak) for c in cases]
+        return [
+            case_figures(seat, c, p.mass, p.g, self.counter, with_peak, self.timings)
+            for c in cases
+        ]
 
     def feasible(self, figs: list[Figures] | None) -> bool:
         if figs is None:
@@ -298,7 +302,12 @@ def _split(axis: Axis) -> tuple[str, Var, str | None, Var | None]:
 
 
 def profile_minimum(
-    problem: Sizing, axis: Axis, points: int = 28, scan: int = 16, fine_step: float = 0.0
+    problem: Sizing,
+    axis: Axis,
+    points: int = 28,
+    scan: int = 16,
+    fine_step: float = 0.0,
+    timings: int = 17,
 ) -> Best:
     """Least objective of one axis by the force profile (see the module docstring).
 
@@ -313,8 +322,10 @@ def profile_minimum(
         be monotone in the force: the least force feasible for the first deceleration alone
         (a lower bound) is found first, and the whole sequence is then scanned upward from
         there in steps of ``fine_step`` (N) before bisecting.
+    timings : int
+        Secondary-pulse starts swept (before a Brent search) for a worst-timing load case.
     """
-    ev = _AxisEvaluator(problem, axis)
+    ev = _AxisEvaluator(problem, axis, timings)
     key, var, other, ovar = _split(axis)
     sequence = any(isinstance(c.pulse, pulses.Sequence) for c in ev.cases)
     if sequence and not fine_step > 0:
