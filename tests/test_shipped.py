@@ -13,7 +13,7 @@ Tolerances:
 
 - the optimiser's verified objective at most 1 % above the brute-force optimum (the
   issue's rule), and not below it by more than 1e-4 relative: the brute force resolves its
-  optimum to about 2e-5 (bisection of the force to 1e-5 of its range, Brent searches around
+  optimum to about 5e-5 (bisection of the force to 1e-5 of its range, Brent searches around
   the best local minima of its grid), and a verified answer further below would be a design
   the exact simulator rejects at a secondary timing the solver did not check;
 - the recomputed brute-force optimum equal to the pinned one within 1e-4 relative (the same
@@ -78,7 +78,7 @@ PINNED: dict[str, Pinned] = {
     "min-mass-three-axis.toml": Pinned(7.667150, {"fine_step": 0.05 * G * M}),
 }
 
-FAST_CASE = "min-peak-cargo-50.toml"  # solves in 2.5 s (idle machine): the default run's case
+FAST_CASE = "min-peak-cargo-50.toml"  # solves in 1-3 s: the default run's case
 
 
 def _solve(name: str):
