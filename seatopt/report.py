@@ -294,16 +294,26 @@ def _problem_blocks(problem: SizingProblem, sizing: Sizing) -> list[Block]:
     return blocks
 
 
-def _pulse_figure(sizing: Sizing) -> bytes:
+def _pulse_figure(sizing: Sizing, record: dict) -> bytes:
+    """The floor pulses; a secondary pulse free to start anywhere is drawn where it hurts
+    the optimum most (the exact worst start), with the window it may start in shaded."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from .solve import _scenario_pulse
+
+    worst = [lc.get("worst_secondary_start_s") for lc in record.get("load_cases") or []]
+    worst += [None] * (len(sizing.load_cases) - len(worst))
     fig, ax = plt.subplots(figsize=(9, 4.2), constrained_layout=True)
-    for k, c in enumerate(sizing.load_cases):
-        t = np.linspace(0.0, c.pulse.end * 1.05, 1500)
-        ax.plot(t * 1e3, c.pulse(t) / G0, color=f"C{k}", lw=1.6, label=f"{c.name} ({c.axis})")
+    for k, (c, start) in enumerate(zip(sizing.load_cases, worst, strict=True)):
+        pulse, label = c.pulse, f"{c.name} ({c.axis})"
+        if c.worst and start is not None:
+            pulse = _scenario_pulse(c, start)
+            label += f", secondary at the optimum's worst start {start * 1e3:.0f} ms"
+        t = np.linspace(0.0, pulse.end * 1.05, 1500)
+        ax.plot(t * 1e3, pulse(t) / G0, color=f"C{k}", lw=1.6, label=label)
         if c.worst and hasattr(c.pulse, "secondary_window"):
             lo, hi = c.pulse.secondary_window()
             ax.axvspan(
@@ -311,7 +321,7 @@ def _pulse_figure(sizing: Sizing) -> bytes:
                 hi * 1e3,
                 color=f"C{k}",
                 alpha=0.08,
-                label=f"{c.name}: secondary may start here",
+                label=f"{c.name}: the secondary pulse may start here",
             )
     ax.set(xlabel="time (ms)", ylabel="floor deceleration (g)", title="Floor pulses")
     ax.grid(True, alpha=0.3)
@@ -592,7 +602,7 @@ def build_report(
     limit = pareto.limit_overlay(sizing, spec, pareto._x_span(front, design))
     fig = pareto.figure(front, limit, design)
     written += pareto.write_outputs(front, out, fig)
-    pulses_png = _pulse_figure(sizing)
+    pulses_png = _pulse_figure(sizing, record)
     write_atomic(out / "pulses.png", pulses_png)
     written.append(out / "pulses.png")
     histories = [Path(p) for p in _solution_plots(sizing, SizingResult(**record), out)]
