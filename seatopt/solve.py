@@ -291,6 +291,7 @@ class _Window:
     x0: float | None = None
     v0: float | None = None
     x_max: float | None = None
+    memory: bool = False  # the seat unloads and reloads before the window's largest stroke
 
     def t_end(self) -> float:
         """The transcription's horizon: a quarter past the pulse or the largest stroke."""
@@ -315,6 +316,13 @@ def _windows(pulse: pulses.Pulse, tr) -> list[_Window]:
                 v0=float(np.interp(t0, tr.t, tr.v)),
                 x_max=float(np.interp(t0, tr.t, tr.x_max)),
             )
+        # An unloading (then reloading) before the window's largest stroke, which the
+        # memoryless NLP reloads along the backbone (a plateau seat that briefly unloads
+        # near its elastic limit in a pulse's dip, e.g.).  Recorded, not yet used: the
+        # NLP's smooth memory state makes IPOPT take minutes (transport 50 ft/s).
+        state["memory"] = any(
+            e.kind == "unloading" and t0 <= e.t < t_top - 1e-9 for e in tr.events
+        )
         out.append(_Window(t0, t_next, part.end, t_top, **state))
     return out
 
@@ -397,6 +405,7 @@ class _Scen:
     x0: float | None = None
     v0: float | None = None
     x_max: float | None = None
+    memory: bool = False
     s_ref: np.ndarray | None = None  # the design the start state is linearised about
     jac: np.ndarray | None = None  # d(x0, v0, x_max)/ds there (3 × n)
 
@@ -426,6 +435,7 @@ class _NLP:
         scens: list[_Scen],
         backoff: dict,
         options: dict | None = None,
+        box: tuple | None = None,
     ):
         self.problem, self.free, self.scens = problem, free, scens
         n = len(free)
@@ -435,6 +445,8 @@ class _NLP:
         values = _values(problem, free, s_sx)
         design = _design_terms(problem, values, s_sx, eps_sx)(s, eps)
         lo, hi = np.zeros(n), np.ones(n)
+        if box is not None:
+            lo, hi = np.maximum(lo, box[0]), np.minimum(hi, box[1])
         for sc in scens:
             if sc.s_ref is not None:
                 lo, hi = np.maximum(lo, sc.s_ref - _TRUST), np.minimum(hi, sc.s_ref + _TRUST)
@@ -665,41 +677,57 @@ _FORCES = ("strength", "crush_force", "preload")
 _ROOMIEST = ("natural_frequency", "break_stroke", "plateau", "stroke")
 
 
-def _stroke_edge_start(problem: Sizing, free: list[_Free], sweep: int):
-    """A start near the constant-force (limiting-performance) seat: the stiffest design
-    whose force is bisected, by exact simulation, until the largest stroke just fits.
+def _stroke_edge(problem: Sizing, free: list[_Free], sweep: int, base: np.ndarray):
+    """The design ``base`` with its force sized, by regula falsi on exact simulations,
+    until the largest stroke just fits: (violation, objective, s, exact) or None.
 
-    The least-peak seat for a given stroke is a constant-force seat (the bound's ideal);
-    a stiff plateau seat sized to use its whole stroke is close to it, and starting the NLP
-    there saves it most of its iterations.
+    The least-peak seat for a given stroke is a constant-force seat (the bound's ideal),
+    and the least-mass one uses its stroke too: the optima lie on this edge, so designs on
+    it make the NLP's starts.
     """
-    force = [i for i, f in enumerate(free) if f.name in _FORCES]
-    if len(force) != 1:
-        return None
-    i_f = force[0]
-    s = np.array([1.0 if f.name in _ROOMIEST else 0.5 for f in free])
+    i_f = next(i for i, f in enumerate(free) if f.name in _FORCES)
+    s = base.copy()
 
     def fits(level: float):
         s[i_f] = level
-        values = _values(problem, free, s)
-        try:
-            exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
-        except ValueError:
+        row = _exact_row(problem, free, s, sweep)
+        if row is None:
             return None
-        return _stroke_margin(problem, values, exact), exact
+        return _stroke_margin(problem, _values(problem, free, s), row[3]), row[3]
 
     top = fits(1.0)
     if top is None or top[0] > 1.0:
-        return None  # even the strongest seat overruns its stroke: the grid decides
-    best = _regula_falsi(fits, (1.0, top), target=0.99)
-    s[i_f] = best[0]
-    values = _values(problem, free, s)
-    return (
-        _violation(problem, best[1]),
-        _objective_value(problem, values, best[1]),
-        s.copy(),
-        best[1],
-    )
+        return None  # even the strongest seat overruns its stroke
+    level, _ = _regula_falsi(fits, (1.0, top), target=0.99)
+    s[i_f] = level
+    return _exact_row(problem, free, s, sweep)
+
+
+def _edge_profile(problem: Sizing, free: list[_Free], sweep: int) -> list:
+    """Stroke-edge designs (:func:`_stroke_edge`) over a coarse grid of the other free
+    parameters: the stiffest and roomiest first, then the others best first (feasible,
+    then by objective).  Empty unless exactly one free parameter is a force."""
+    if sum(f.name in _FORCES for f in free) != 1:
+        return []
+    others = [i for i, f in enumerate(free) if f.name not in _FORCES]
+    levels = _EDGE_LEVELS[min(len(others), len(_EDGE_LEVELS) - 1)]
+    rows = []
+    for combo in product(levels, repeat=len(others)):
+        base = np.array([1.0 if f.name in _ROOMIEST else 0.5 for f in free])
+        base[others] = combo
+        row = _stroke_edge(problem, free, sweep, base)
+        if row is not None:
+            rows.append(row)
+    top, rest = rows[:1], rows[1:]
+    if top and not np.all(top[0][2][others] == 1.0):
+        top, rest = [], rows  # the top design could not be simulated or sized
+    rest.sort(key=lambda r: (r[0] > 1e-9, r[0] if r[0] > 1e-9 else r[1]))
+    return top + rest
+
+
+# Levels of the non-force parameters on the stroke edge, by how many there are: the top
+# level (stiffest, roomiest) first, the constant-force seat's neighbour.
+_EDGE_LEVELS = ((), (1.0, 0.75, 0.5, 0.25, 0.05), (1.0, 0.5, 0.1), (1.0, 0.4))
 
 
 def _stroke_margin(problem: Sizing, values: dict, exact: list[_Exact]) -> float:
@@ -715,14 +743,24 @@ def _stroke_margin(problem: Sizing, values: dict, exact: list[_Exact]) -> float:
 
 
 def _regula_falsi(fits, top, target: float, iterations: int = 8):
-    """The least level whose stroke margin (decreasing in the level) is at most ``target``,
-    to 0.5 % of the margin: regula falsi with the Illinois modification, keeping the
-    bracket [lo, hi] with margin(lo) > target ≥ margin(hi).  Returns (level, exact)."""
+    """The least level whose stroke margin is at most ``target``, to 0.5 % of the margin.
+
+    The margin need not fall monotonically with the level (a weaker seat can stroke less
+    if its largest stroke moves to another part of the pulse), so the levels are first
+    scanned down from the top in eighths to the first that does not fit; regula falsi
+    with the Illinois modification then narrows that bracket [lo, hi], margin(lo) >
+    target ≥ margin(hi).  Returns (level, exact) of the best fitting level found.
+    """
     hi, (m_hi, e_hi) = top[0], top[1]
-    bottom = fits(0.0)
-    if bottom is not None and bottom[0] <= target:
-        return 0.0, bottom[1]
-    lo, m_lo = 0.0, (None if bottom is None else bottom[0])
+    lo, m_lo = None, None
+    for level in np.linspace(hi, 0.0, 9)[1:]:
+        got = fits(level)
+        if got is None or got[0] > target:
+            lo, m_lo = level, None if got is None else got[0]
+            break
+        hi, m_hi, e_hi = level, got[0], got[1]
+    if lo is None:
+        return hi, e_hi  # even the weakest seat fits
     f_hi, f_lo = m_hi - target, None if m_lo is None else m_lo - target
     best = (hi, e_hi)
     for _ in range(iterations):
@@ -743,7 +781,7 @@ def _case_scens(i: int, e: _Exact, start: float | None) -> list[_Scen]:
     """The scenarios of load case i at one secondary timing: one per deceleration."""
     kinks = e.kinks.get(start, ())
     return [
-        _Scen(i, start, w.t_end(), kinks, k, w.t0, w.x0, w.v0, w.x_max)
+        _Scen(i, start, w.t_end(), kinks, k, w.t0, w.x0, w.v0, w.x_max, w.memory)
         for k, w in enumerate(e.windows[start])
     ]
 
@@ -801,9 +839,15 @@ def solve(
     first = None
     if start is not None:
         first = _exact_row(problem, free, _scaled(free, start), sweep_start)
-    if first is None:
-        first = _stroke_edge_start(problem, free, sweep_start)
-    screened = _screen(problem, free, sweep_start) if (starts > 1 or first is None) else []
+    edge = _edge_profile(problem, free, sweep_start)
+    if first is None and edge:
+        # The stiffest, roomiest edge design (the constant-force seat's neighbour) goes
+        # first whatever its objective: measured, it leads to the best basin more often
+        # than the profile's best point, whose NLP rounds can wander.
+        first = edge.pop(0)
+    screened = edge
+    if not edge and (starts > 1 or first is None):
+        screened = _screen(problem, free, sweep_start)
     if first is None:
         if not screened:
             return _failed(problem, "no design in the box could be simulated", t_start)
@@ -845,8 +889,11 @@ def solve(
             probe["violation"] < _PROBE_SLACK
             and probe["objective"] < best["objective"] * (1 - 1e-4)
         ):
+            # Pursued within a trust region about the probe's design: the full mesh's
+            # first rounds would otherwise leave the probe's basin (measured on transport
+            # 50 ft/s, whose best basin is a narrow one at 19.5 Hz).
             again = (problem, free, probe["s"], probe["exact"], sweep, max_rounds, verbose)
-            cand = _from_start(*again)
+            cand = _from_start(*again, trust=_PROBE_TRUST)
             if cand is not None and (best is None or _better(cand, best)):
                 best = cand
     if best is None:
@@ -942,7 +989,8 @@ _PROBE = {"ipopt.max_iter": 40}
 # How far a coarse probe's design may miss a limit and still be pursued.  Measured on the
 # cargo 130 ft/s problem: a probe at 1.2 % over pointed to a basin whose full solve was
 # worse than the incumbent, at twice the cost of the whole solve; so only near-feasible.
-_PROBE_SLACK = 1e-3  # a probe that needs more is not converging to anything good
+_PROBE_SLACK = 1e-3
+_PROBE_TRUST = 0.1  # a probe that needs more is not converging to anything good
 
 
 def _scaled(free: list[_Free], design: dict) -> np.ndarray:
@@ -965,7 +1013,7 @@ def _exact_row(problem: Sizing, free: list[_Free], s: np.ndarray, sweep: int):
 
 
 def _from_start(
-    problem, free, s0, exact0, sweep, max_rounds, verbose, options=None, fallback=True
+    problem, free, s0, exact0, sweep, max_rounds, verbose, options=None, fallback=True, trust=None
 ):
     """One start: solve, verify, exchange timings and back off until verified.  Without
     ``fallback`` IPOPT only gets its warm start (see :meth:`_NLP.solve`)."""
@@ -974,8 +1022,10 @@ def _from_start(
     scens = _linearised(problem, free, s0, _scenarios(problem, exact0))
     best = None
     method = problem.method
+    s_trust = np.asarray(s0, dtype=float)
     for _ in range(max_rounds):
-        nlp = _NLP(replace(problem, method=method), free, scens, backoff, options)
+        box = None if trust is None else (s_trust - trust, s_trust + trust)
+        nlp = _NLP(replace(problem, method=method), free, scens, backoff, options, box)
         w, stats = nlp.solve(nlp.guess(s0), fallback=fallback and options is None)
         s = np.clip(w[: len(free)], 0.0, 1.0)
         values = _values(problem, free, s)
