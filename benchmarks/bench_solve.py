@@ -6,12 +6,15 @@ For every shipped sizing problem: seatopt's solve time and verified objective be
 bottoming makes a design infeasible and ranks it by its violation).  Prints JSON.
 
 Targets (issue 4): an objective at least as good (within +0.5 %) and at least 30 times
-faster; a single-load-case problem in under 2 s.
+faster; a single-load-case problem in under 2 s, a multi-load-case one in under 15 s.
+Each problem's row is also printed to stderr as soon as it is measured; give problem
+file names as arguments to run only those.
 """
 
 from __future__ import annotations
 
 import json
+import sys
 import time
 from pathlib import Path
 
@@ -59,14 +62,15 @@ def _baseline(sizing, seed: int = 1) -> dict:
     }
 
 
-def run() -> dict:
+def run(names=()) -> dict:
     rows = []
-    for path in PROBLEMS:
+    for path in [p for p in PROBLEMS if not names or p.name in names]:
         sizing = build_sizing(load_sizing(path))
         t0 = time.perf_counter()
         result = solve(sizing)
         ours = time.perf_counter() - t0
         base = _baseline(sizing)
+        limit = 2.0 if len(sizing.load_cases) == 1 else 15.0
         value = float(result.objective["value"]) if result.objective else float("nan")
         rows.append(
             {
@@ -80,10 +84,11 @@ def run() -> dict:
                         base["feasible"] and value <= base["objective"] * 1.005
                     ),
                     "speedup_30x": base["time_s"] / ours >= 30.0,
-                    "under_2s": ours < 2.0,
+                    f"under_{limit:g}s": ours < limit,
                 },
             }
         )
+        print(json.dumps(rows[-1]), file=sys.stderr, flush=True)
     return {
         "benchmark": "sizing: seatopt vs differential evolution on the exact simulator",
         "problems": rows,
@@ -91,4 +96,4 @@ def run() -> dict:
 
 
 if __name__ == "__main__":
-    print(json.dumps(run(), indent=2))
+    print(json.dumps(run(sys.argv[1:]), indent=2))
