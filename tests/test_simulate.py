@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from random_seats import SEAT_ARGS, random_seat
 
 from seatopt import pulses
-from seatopt.seats import Crushable, Duplex, Elastic, ElasticPlastic
+from seatopt.seats import Crushable, Elastic, ElasticPlastic
 from seatopt.simulate import simulate
 
 M = 90.718474  # 200 lb, the report's passenger
@@ -183,45 +184,10 @@ _pulse = st.one_of(
 )
 
 
-def _seat(kind, f_n, strength_g, plateau_frac, hardening_frac, slack, zeta, stroke):
-    k = _k(f_n)
-    if kind == "elastic":
-        return Elastic(k=k, slack=slack, damping_ratio=zeta)
-    if kind == "plastic":
-        f_d = strength_g * G * M
-        return ElasticPlastic(
-            k=k,
-            strength=f_d,
-            plateau=plateau_frac * f_d,
-            hardening=hardening_frac * k,
-            break_at=f_d / k + stroke,
-            slack=slack,
-            damping_ratio=zeta,
-        )
-    if kind == "duplex":
-        return Duplex(
-            k1=4 * k, preload=strength_g * G * M * 0.5, k2=k / 4, slack=slack, damping_ratio=zeta
-        )
-    return Crushable(
-        crush_force=strength_g * G * M, stroke=stroke, k=50 * k, slack=slack, damping_ratio=zeta
-    )
-
-
 @settings(
     max_examples=80, deadline=None, derandomize=True, suppress_health_check=[HealthCheck.too_slow]
 )
-@given(
-    pulse=_pulse,
-    kind=st.sampled_from(["elastic", "plastic", "duplex", "crushable"]),
-    f_n=st.floats(4.0, 25.0),
-    strength_g=st.floats(8.0, 40.0),
-    plateau_frac=st.floats(0.5, 1.0),
-    hardening_frac=st.floats(0.0, 0.3),
-    slack=st.sampled_from([0.0, 0.01, 0.0762]),
-    zeta=st.sampled_from([0.0, 0.05, 0.3]),
-    stroke=st.floats(0.02, 0.3),
-    weight=st.booleans(),
-)
+@given(pulse=_pulse, **SEAT_ARGS)
 def test_energy_balance(
     pulse, kind, f_n, strength_g, plateau_frac, hardening_frac, slack, zeta, stroke, weight
 ):
@@ -233,7 +199,7 @@ def test_energy_balance(
     """
     if weight and slack > 0:
         slack = 0.0  # the weight takes up a cushion's slack before the crash
-    seat = _seat(kind, f_n, strength_g, plateau_frac, hardening_frac, slack, zeta, stroke)
+    seat = random_seat(kind, f_n, strength_g, plateau_frac, hardening_frac, slack, zeta, stroke)
     tr = simulate(seat, pulse, mass=M, weight=weight)
     assert tr.energy_residual() < 1e-6
     assert np.all(tr.force >= -1e-9 * max(tr.force.max(), 1.0))  # round-off at separation
