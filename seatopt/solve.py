@@ -1400,42 +1400,21 @@ def _active(problem: Sizing, cand) -> list[dict]:
         if abs(lam_sum) < 1e-8 or kind in ("peak", "plateau ≤ strength"):
             continue  # the epigraph's own multiplier is 1; the ordering is not a limit
         axis = problem.axis(axis_name)
-        if kind == "DRI":
-            per_unit = -lam_sum * scale / axis.dri_limit
-            out.append(
-                {
-                    "constraint": kind,
-                    "axis": axis_name,
-                    "multiplier": lam_sum,
-                    "d_objective_d_limit": per_unit,
-                    "per": "DRI",
-                    "unit": unit,
-                }
-            )
-        elif kind == "peak limit":
-            per_si = -lam_sum * scale / axis.peak_limit
-            out.append(
-                {
-                    "constraint": kind,
-                    "axis": axis_name,
-                    "multiplier": lam_sum,
-                    "d_objective_d_limit": per_si,
-                    "per": "m/s^2",
-                    "unit": unit,
-                    "d_objective_per_g": per_si * problem.g,
-                }
-            )
-        else:
-            per_si = -lam_sum * scale / axis.stroke_limit
-            out.append(
-                {
-                    "constraint": kind,
-                    "axis": axis_name,
-                    "multiplier": lam_sum,
-                    "d_objective_d_limit": per_si,
-                    "per": "m",
-                    "unit": unit,
-                    "d_objective_per_inch": per_si * 0.0254,
-                }
-            )
+        # (the limit the group is scaled by, the unit of d limit, per-unit extra)
+        limit, per, extra = {
+            "DRI": (axis.dri_limit, "DRI", None),
+            "peak limit": (axis.peak_limit, "m/s^2", ("d_objective_per_g", problem.g)),
+        }.get(kind, (axis.stroke_limit, "m", ("d_objective_per_inch", 0.0254)))
+        per_si = -lam_sum * scale / limit
+        row = {
+            "constraint": kind,
+            "axis": axis_name,
+            "multiplier": lam_sum,
+            "d_objective_d_limit": per_si,
+            "per": per,
+            "unit": unit,
+        }
+        if extra is not None:
+            row[extra[0]] = per_si * extra[1]
+        out.append(row)
     return out
