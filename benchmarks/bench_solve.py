@@ -31,6 +31,7 @@ from seatopt.solve import (
     solve,
 )
 
+SWEEP = 21  # seatopt.solve's default worst-timing sweep
 PROBLEMS = sorted(Path(__file__).resolve().parent.parent.glob("problems/min-*.toml"))
 
 
@@ -43,7 +44,9 @@ def _baseline(sizing, seed: int = 1) -> dict:
         calls += 1
         values = _values(sizing, free, s)
         try:
-            exact = [_exact_case(sizing, values, c, 9) for c in sizing.load_cases]
+            # The same dense sweep of secondary timings seatopt verifies with: a coarser one
+            # would let DE "beat" the worst case by missing it.
+            exact = [_exact_case(sizing, values, c, SWEEP) for c in sizing.load_cases]
         except ValueError:
             return 1e6
         violation = _violation(sizing, exact)
