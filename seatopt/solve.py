@@ -526,6 +526,16 @@ class _NLP:
         self._outputs = ca.Function("out", [self.w, eps], outputs)
         self.eps_final = _EPS[0]
 
+    def set_backoff(self, backoff: dict) -> None:
+        """Tighten the limits in place: the constraint groups' upper bounds (see
+        :func:`_back_off`); the NLP's structure, and so its solvers, stay."""
+        for (kind, axis), lo, hi in self.groups:
+            cut = backoff.get((kind, axis), 0.0)
+            if kind in ("stroke", "peak limit", "DRI"):
+                self.ubg[lo:hi] = 1.0 - cut
+            elif kind == "no bottoming":
+                self.ubg[lo:hi] = -cut
+
     def _add(self, g, lbg, ubg, expr, lo, hi, tag):
         start = sum(e.numel() for e in g)
         g.append(expr)
@@ -880,7 +890,7 @@ def solve(
         probes += 1
         # A probe runs on a coarse mesh: it only has to tell whether this basin is better.
         coarse = replace(problem, method=replace(problem.method, intervals=_coarse(problem)))
-        probe = _from_start(coarse, free, s0, exact0, sweep, 1, verbose, _PROBE)
+        probe = _from_start(coarse, free, s0, exact0, sweep, 1, verbose, _PROBE, False)
         tried.append(s0)
         if probe is None:
             continue
@@ -978,6 +988,7 @@ def _unsolved(problem: Sizing, free: list[_Free], row, why: str) -> dict:
     )
 
 
+_LATER_ROUND = {"ipopt.max_iter": 200}
 _NEAR = 0.1  # scaled distance below which two starts are taken to lie in one basin
 
 
@@ -1023,10 +1034,20 @@ def _from_start(
     best = None
     method = problem.method
     s_trust = np.asarray(s0, dtype=float)
-    for _ in range(max_rounds):
-        box = None if trust is None else (s_trust - trust, s_trust + trust)
-        nlp = _NLP(replace(problem, method=method), free, scens, backoff, options, box)
-        w, stats = nlp.solve(nlp.guess(s0), fallback=fallback and options is None)
+    nlp = w = None
+    for round_ in range(max_rounds):
+        if round_ == 1:
+            # Later rounds start next to a solution: one that IPOPT cannot finish in a few
+            # hundred iterations is not worth a cold restart (it is kept only if better).
+            options, fallback = {**(options or {}), **_LATER_ROUND}, False
+        if nlp is not None and w is not None:
+            # Only a limit moved: the same NLP, from its own last solution.
+            nlp.set_backoff(backoff)
+            w, stats = nlp.solve(w, fallback=False)
+        else:
+            box = None if trust is None else (s_trust - trust, s_trust + trust)
+            nlp = _NLP(replace(problem, method=method), free, scens, backoff, options, box)
+            w, stats = nlp.solve(nlp.guess(s0), fallback=fallback)
         s = np.clip(w[: len(free)], 0.0, 1.0)
         values = _values(problem, free, s)
         exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
@@ -1051,7 +1072,8 @@ def _from_start(
             print(
                 f"  round: objective {cand['objective']:.5g}, violation "
                 f"{cand['violation']:.2e}, verified {cand['verified']}, "
-                f"{stats['return_status']}, {stats['iter_count']} it"
+                f"{stats['return_status']}, {stats['iter_count']} it, "
+                f"{len(scens)} scenarios × {method.intervals} intervals"
             )
         if best is None or _better(cand, best):
             best = cand
@@ -1065,12 +1087,12 @@ def _from_start(
             # 4 times) or else the smooth model's error (back off the exceeded limit).
             if not _figures_agree(cand) and method.intervals < 4 * problem.method.intervals:
                 method, changed = replace(method, intervals=2 * method.intervals), True
-            else:
-                changed = _back_off(problem, exact, backoff)
+            elif _back_off(problem, exact, backoff):
+                continue  # keep nlp and w: only the limits move
         if not (changed or short):
             break
         scens = _linearised(problem, free, s, _scenarios(problem, exact, extra))
-        s0 = s
+        s0, nlp, w = s, None, None
     return best
 
 
@@ -1172,11 +1194,14 @@ def _states_moved(scens: list[_Scen], exact: list[_Exact], s: np.ndarray) -> boo
 
 
 def _better(a, b) -> bool:
-    return (a["verified"], -(a["violation"] > 1e-9), -a["objective"]) > (
-        b["verified"],
-        -(b["violation"] > 1e-9),
-        -b["objective"],
-    )
+    """Verified first, then what IPOPT solved, then feasible, then the lower objective."""
+
+    def key(c):
+        converged = c["stats"]["return_status"] in _CONVERGED
+        infeasible = c["violation"] > 1e-9
+        return (c["verified"], converged, not infeasible, -c["violation"] or -c["objective"])
+
+    return key(a) > key(b)
 
 
 def _agrees(problem: Sizing, cand) -> bool:
