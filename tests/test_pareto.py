@@ -43,20 +43,29 @@ def _least_peak_g(stroke: float) -> float:
     return f / M / G
 
 
-def _check_closed_form(front, rel: float) -> None:
+def _check_closed_form(front) -> None:
+    """Each point on the closed-form curve, at its limit.
+
+    Any crush force F gives the peak F/m and the stroke x with F²/k − 2xF + mΔV² = 0, so a
+    point's exact coordinates must satisfy the closed form at its own stroke x (1e-4: the
+    simulator's events are found to ~1e-9 s).  Optimality: the solver verifies strokes to
+    1 mm (docs/optimisation.md) and backs a limit off by the exact excess, so S − 1 mm ≤ x
+    ≤ S; and no point beats the least peak at its limit S (1e-6 for round-off).
+    """
     for p in front.points:
-        exact = _least_peak_g(p["limit"])
-        assert p["mark"] == "front" and p["verified"], p
-        assert p["y"] == pytest.approx(exact, rel=rel)
-        assert p["y"] >= exact * (1 - 1e-6)  # no seat beats the closed form
-        assert p["x"] <= p["limit"] * (1 + 1e-9)
+        _check_point(p)
+
+
+def _check_point(p: dict) -> None:
+    assert p["mark"] == "front" and p["verified"], p
+    assert p["y"] == pytest.approx(_least_peak_g(p["x"]), rel=1e-4)
+    assert p["limit"] - 1e-3 <= p["x"] <= p["limit"] * (1 + 1e-9)
+    assert p["y"] >= _least_peak_g(p["limit"]) * (1 - 1e-6)
 
 
 def test_front_of_a_velocity_step_matches_the_closed_form():
     """Three stroke limits, one worker, every point cold: each verified point lies on the
-    closed-form front.  Tolerance 0.2 %, the solver's own known-optimum tolerance
-    (tests/test_solve.py: the verified optimum sits at or above the root by the back-off
-    margin); never below the root (1e-6 for round-off).  The files carry every point with
+    closed-form front (see :func:`_check_closed_form`).  The files carry every point with
     its design.
     """
     sizing = _step_problem()
@@ -64,7 +73,7 @@ def test_front_of_a_velocity_step_matches_the_closed_form():
     front = pareto.pareto(sizing, spec, starts=3, sweep=21, warm=False)
     assert [p["index"] for p in front.points] == [0, 1, 2]
     assert [p["warm_start_from"] for p in front.points] == [None, None, None]
-    _check_closed_form(front, 2e-3)
+    _check_closed_form(front)
     rows = front.to_csv().splitlines()
     assert len(rows) == 4 and "vertical.crush_force_N" in rows[0]
     data = front.to_json()
@@ -74,13 +83,12 @@ def test_front_of_a_velocity_step_matches_the_closed_form():
 @pytest.mark.slow
 def test_warm_started_front_of_a_velocity_step_matches_the_closed_form():
     """The same front warm-started (the default): four limits, one worker, each point after
-    the first from its lower neighbour.  Tolerance 0.5 %: a warm-started point was
-    measured 0.2 % above the root (the solver's back-off margin), a cold one 0.02 %."""
+    the first from its lower neighbour, on the closed-form curve at its limit."""
     sizing = _step_problem()
     spec = pareto.front_spec(sizing, "stroke", "peak_g", 4, 0.12, 0.36)
     front = pareto.pareto(sizing, spec, starts=3, sweep=21)
     assert [p["warm_start_from"] for p in front.points] == [None, 0, 1, 2]
-    _check_closed_form(front, 5e-3)
+    _check_closed_form(front)
 
 
 def test_dominated_and_failed_points_are_marked_not_dropped():
@@ -256,9 +264,9 @@ def test_bad_pareto_table_names_the_file_and_key(tmp_path):
 
 @pytest.mark.slow
 def test_two_workers_and_dask_give_the_one_worker_front(tmp_path):
-    """The same front with 2 processes and on a local Dask cluster: the same verified
-    points within 0.5 % (each is the solver's verified optimum, up to its tolerance), with
-    an infeasible point (0.05 m needs 65 g, the box stops at 40 g) kept and marked."""
+    """The same front with 2 processes and on a local Dask cluster: every verified point on
+    the closed-form curve at its limit (:func:`_check_closed_form`), and an infeasible
+    point (0.05 m needs 65 g, the box stops at 40 g) kept and marked."""
     sizing = _step_problem()
     spec = pareto.front_spec(sizing, "stroke", "peak_g", 5, 0.05, 0.35)
     one = pareto.pareto(sizing, spec)
@@ -271,8 +279,7 @@ def test_two_workers_and_dask_give_the_one_worker_front(tmp_path):
     for front in (one, two, dask):
         assert front.points[0]["mark"] in ("infeasible", "unverified", "failed")
         for p in front.points[1:]:
-            assert p["mark"] == "front"
-            assert p["y"] == pytest.approx(_least_peak_g(p["limit"]), rel=5e-3)
+            _check_point(p)
 
 
 @pytest.mark.slow
