@@ -33,7 +33,7 @@ from typing import Any
 import numpy as np
 
 from .problem import SizingProblem, build_sizing, load_sizing
-from .solve import Sizing, SizingResult
+from .solve import Sizing, SizingResult, worth_text
 from .units import G0
 
 __all__ = ["Block", "render_html", "render_markdown", "build_report", "register"]
@@ -389,10 +389,7 @@ def _active_blocks(record: dict) -> list[Block]:
         return blocks
     rows = []
     for a in active:
-        if a["per"] == "m":
-            worth = f"{a['d_objective_per_inch']:+.4g} {a['unit']} per inch"
-        else:
-            worth = f"{a['d_objective_per_g']:+.4g} {a['unit']} per g"
+        worth = worth_text(a)  # handles a DRI limit too
         rows.append(
             (
                 a["constraint"],
