@@ -202,4 +202,7 @@ def test_energy_balance(
     seat = random_seat(kind, f_n, strength_g, plateau_frac, hardening_frac, slack, zeta, stroke)
     tr = simulate(seat, pulse, mass=M, weight=weight)
     assert tr.energy_residual() < 1e-6
-    assert np.all(tr.force >= -1e-9 * max(tr.force.max(), 1.0))  # round-off at separation
+    # One-sided contact: no pull beyond round-off.  A separation is located to about 1e-12 m
+    # of distortion; on the stiffest branch drawn here (a crushable onset at 50·k, 3.5e7
+    # N/m) that is up to 3.5e-5 N, 5e-9 of a peak force of 7 kN: allow 1e-8 of the peak.
+    assert np.all(tr.force >= -1e-8 * max(tr.force.max(), 1.0))
