@@ -32,6 +32,9 @@ from seatopt.solve import (
 )
 
 SWEEP = 21  # seatopt.solve's default worst-timing sweep
+# DE's wall-clock budget per problem (a 6-variable problem with sequences would otherwise
+# run for hours here); a row stopped by it says so.
+BUDGET_S = 900.0
 PROBLEMS = sorted(Path(__file__).resolve().parent.parent.glob("problems/min-*.toml"))
 
 
@@ -54,14 +57,26 @@ def _baseline(sizing, seed: int = 1) -> dict:
         return objective if violation <= 0.0 else 1e3 * (1.0 + violation)
 
     t0 = time.perf_counter()
+
+    def out_of_time(*_args) -> bool:
+        return time.perf_counter() - t0 > BUDGET_S
+
     res = differential_evolution(
-        cost, [(0.0, 1.0)] * len(free), seed=seed, tol=1e-6, polish=False, maxiter=200
+        cost,
+        [(0.0, 1.0)] * len(free),
+        seed=seed,
+        tol=1e-6,
+        polish=False,
+        maxiter=200,
+        callback=out_of_time,
     )
     return {
         "objective": float(res.fun),
         "time_s": time.perf_counter() - t0,
         "simulations": calls,
         "feasible": bool(res.fun < 1e3),
+        # Stopped by the budget, not converged: its time is a lower bound of DE's.
+        "budget_exhausted": out_of_time(),
     }
 
 
