@@ -1,13 +1,32 @@
-"""Random seats for the simulator's property tests: one factory, one set of strategies."""
+"""Random seats and pulses for the simulator's property tests: one set of strategies."""
 
 import math
 
 from hypothesis import strategies as st
 
+from seatopt import pulses
 from seatopt.seats import Crushable, Duplex, Elastic, ElasticPlastic
 
 M = 90.718474  # 200 lb, the report's passenger
 G = 9.80665
+
+SHAPED_PULSES = (
+    st.builds(pulses.HalfSine, st.floats(3 * G, 40 * G), st.floats(0.01, 0.3)),
+    st.builds(
+        lambda a, r, d, shape: pulses.Trapezoid(a, r, d, r, shape),
+        st.floats(3 * G, 30 * G),
+        st.floats(0.005, 0.1),
+        st.floats(0.0, 0.3),
+        st.sampled_from(pulses.RISE_SHAPES),
+    ),
+    st.builds(
+        lambda a, r, w: pulses.Triangle(a, r * w, w),
+        st.floats(5 * G, 30 * G),
+        st.floats(0.1, 1.0),
+        st.floats(0.02, 0.3),
+    ),
+)
+"""Strategies for the half-sine, trapezoid (every rise shape) and triangle pulses."""
 
 SEAT_ARGS = dict(
     kind=st.sampled_from(["elastic", "plastic", "duplex", "crushable"]),

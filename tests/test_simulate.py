@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from random_seats import SEAT_ARGS, random_seat
+from random_seats import SEAT_ARGS, SHAPED_PULSES, random_seat
 
 from seatopt import pulses
 from seatopt.seats import Crushable, Elastic, ElasticPlastic
@@ -162,20 +162,7 @@ def test_second_deceleration_meets_the_permanent_set():
 # ------------------------------------------------------------------------ energy balance
 
 _pulse = st.one_of(
-    st.builds(pulses.HalfSine, st.floats(3 * G, 40 * G), st.floats(0.01, 0.3)),
-    st.builds(
-        lambda a, r, d, shape: pulses.Trapezoid(a, r, d, r, shape),
-        st.floats(3 * G, 30 * G),
-        st.floats(0.005, 0.1),
-        st.floats(0.0, 0.3),
-        st.sampled_from(pulses.RISE_SHAPES),
-    ),
-    st.builds(
-        lambda a, r, w: pulses.Triangle(a, r * w, w),
-        st.floats(5 * G, 30 * G),
-        st.floats(0.1, 1.0),
-        st.floats(0.02, 0.3),
-    ),
+    *SHAPED_PULSES,
     st.builds(
         lambda f, s: pulses.table_i("transport", f, secondary_start=s),
         st.sampled_from([50, 80, 130, 180]),

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from random_seats import SEAT_ARGS, random_seat
+from random_seats import SEAT_ARGS, SHAPED_PULSES, random_seat
 from scipy.optimize import brentq
 
 from seatopt import pulses
@@ -75,20 +75,7 @@ def test_long_record_has_no_closed_form_over_its_support():
 # ------------------------------------------------------------- against the numerical path
 
 _pulse = st.one_of(
-    st.builds(pulses.HalfSine, st.floats(3 * G, 40 * G), st.floats(0.01, 0.3)),
-    st.builds(
-        lambda a, r, d, shape: pulses.Trapezoid(a, r, d, r, shape),
-        st.floats(3 * G, 30 * G),
-        st.floats(0.005, 0.1),
-        st.floats(0.0, 0.3),
-        st.sampled_from(pulses.RISE_SHAPES),
-    ),
-    st.builds(
-        lambda a, r, w: pulses.Triangle(a, r * w, w),
-        st.floats(5 * G, 30 * G),
-        st.floats(0.1, 1.0),
-        st.floats(0.02, 0.3),
-    ),
+    *SHAPED_PULSES,
     st.builds(
         lambda c, f, s, shape: pulses.table_i(c, f, secondary_start=s, shape=shape),
         st.sampled_from(["transport", "cargo"]),
