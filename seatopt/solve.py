@@ -291,7 +291,6 @@ class _Window:
     x0: float | None = None
     v0: float | None = None
     x_max: float | None = None
-    memory: bool = False  # the seat unloads and reloads before the window's largest stroke
 
     def t_end(self) -> float:
         """The transcription's horizon: a quarter past the pulse or the largest stroke."""
@@ -316,13 +315,6 @@ def _windows(pulse: pulses.Pulse, tr) -> list[_Window]:
                 v0=float(np.interp(t0, tr.t, tr.v)),
                 x_max=float(np.interp(t0, tr.t, tr.x_max)),
             )
-        # An unloading (then reloading) before the window's largest stroke, which the
-        # memoryless NLP reloads along the backbone (a plateau seat that briefly unloads
-        # near its elastic limit in a pulse's dip, e.g.).  Recorded, not yet used: the
-        # NLP's smooth memory state makes IPOPT take minutes (transport 50 ft/s).
-        state["memory"] = any(
-            e.kind == "unloading" and t0 <= e.t < t_top - 1e-9 for e in tr.events
-        )
         out.append(_Window(t0, t_next, part.end, t_top, **state))
     return out
 
@@ -405,7 +397,6 @@ class _Scen:
     x0: float | None = None
     v0: float | None = None
     x_max: float | None = None
-    memory: bool = False
     s_ref: np.ndarray | None = None  # the design the start state is linearised about
     jac: np.ndarray | None = None  # d(x0, v0, x_max)/ds there (3 × n)
 
@@ -791,7 +782,7 @@ def _case_scens(i: int, e: _Exact, start: float | None) -> list[_Scen]:
     """The scenarios of load case i at one secondary timing: one per deceleration."""
     kinks = e.kinks.get(start, ())
     return [
-        _Scen(i, start, w.t_end(), kinks, k, w.t0, w.x0, w.v0, w.x_max, w.memory)
+        _Scen(i, start, w.t_end(), kinks, k, w.t0, w.x0, w.v0, w.x_max)
         for k, w in enumerate(e.windows[start])
     ]
 

@@ -32,13 +32,20 @@ def test_post_elastic_energy_is_the_same_on_casadi_symbols(make):
         assert numeric == pytest.approx(force * (stroke - force / k), rel=1e-9)
 
 
-def test_nlp_mass_objective_equals_the_exact_mass_model():
-    """The symbolic seat mass of the shipped crushable problem, evaluated at a design, is
-    the numeric mass model's figure (base + per_strength·F + capacity/SEA)."""
+def test_nlp_mass_objective_equals_the_mass_model_closed_form():
+    """The symbolic seat mass of the shipped crushable problem, at a design, against the
+    file's mass model written out: base 2 kg + 0.1 kg/kN·F + F·(x_b − F/k)/(20 kJ/kg), the
+    absorber's capacity being the constant crush force over its stroke less the elastic
+    onset F/k (k = 1e7 N/m).  The numeric model must give the same."""
     sizing = build_sizing(load_sizing("problems/min-mass-vertical-crushable.toml"))
     free = _free_variables(sizing)
     s = ca.SX.sym("s", len(free))
     fn = ca.Function("m", [s], [_seat_mass(sizing, _values(sizing, free, s))])
     for point in (np.array([0.86, 1.0]), np.array([0.3, 0.4])):
-        exact = _seat_mass(sizing, _values(sizing, free, point))
-        assert float(fn(point)) == pytest.approx(exact, rel=1e-12)
+        values = _values(sizing, free, point)["vertical"]
+        f, x_b = values["crush_force"], values["stroke"]
+        expected = 2.0 + 1e-4 * f + f * (x_b - f / 1e7) / 2e4
+        assert float(fn(point)) == pytest.approx(expected, rel=1e-9)
+        assert _seat_mass(sizing, _values(sizing, free, point)) == pytest.approx(
+            expected, rel=1e-9
+        )
