@@ -33,6 +33,7 @@ import re
 import signal
 import sys
 import tempfile
+import threading
 import time
 import traceback
 from collections.abc import Callable, Iterable, Iterator
@@ -365,6 +366,11 @@ def _worker_init() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
+# The modules a worker needs for a sizing point or a Monte Carlo sample: numpy, scipy and
+# CasADi with them (about 2 s to import, paid once by the fork server, not per worker).
+_PRELOAD = ("seatopt.solve", "seatopt.pareto", "seatopt.robust")
+
+
 class Executor:
     """Where a sweep's points run: this process, worker processes, or a Dask cluster.
 
@@ -379,8 +385,8 @@ class Executor:
         Needs the ``cluster`` extra: ``pip install 'seatopt[cluster]'``; the workers must
         have seatopt installed.
     preload : tuple of str
-        Modules the fork server imports once for all workers (default
-        :mod:`seatopt.simulate`, with numpy and scipy; CasADi is left to the workers).
+        Modules the fork server imports once for all workers (default: the solver, the
+        Pareto sweep and the Monte Carlo study, with numpy, scipy and CasADi).
 
     Notes
     -----
@@ -408,7 +414,7 @@ class Executor:
         workers: int = 1,
         dask: str | None = None,
         *,
-        preload: tuple[str, ...] = ("seatopt.simulate",),
+        preload: tuple[str, ...] = _PRELOAD,
     ):
         if not (isinstance(workers, int) and workers >= 1):
             raise ValueError(f"executor: workers must be a whole number ≥ 1, got {workers!r}")
@@ -416,10 +422,17 @@ class Executor:
         self.dask = dask
         self._pool = None
         self._client = None
+        self._starter: threading.Thread | None = None
         if dask is not None:
             self._client = _dask_client(dask)
         elif workers > 1:
             self._pool = _process_pool(workers, preload)
+            # The fork server's imports take about 2 s of one core: started in the
+            # background, so that the caller can meanwhile work in this process.
+            self._starter = threading.Thread(
+                target=_start_workers, args=(self._pool, workers), daemon=True
+            )
+            self._starter.start()
 
     @property
     def kind(self) -> str:
@@ -427,6 +440,12 @@ class Executor:
         if self._client is not None:
             return "dask"
         return "processes" if self._pool is not None else "local"
+
+    @property
+    def starting(self) -> bool:
+        """Whether the worker processes are still starting.  A submit would wait for them;
+        a sweep runs its first points in this process instead (see :func:`sweep`)."""
+        return self._starter is not None and self._starter.is_alive()
 
     def submit(self, fn: Callable, /, *args: Any, **kwargs: Any):
         """Schedule ``fn(*args, **kwargs)``; returns a future."""
@@ -467,6 +486,8 @@ class Executor:
 
     def close(self) -> None:
         """Cancel work not started, wait for running calls, release the processes/client."""
+        if self._starter is not None:
+            self._starter.join()
         if self._pool is not None:
             self._pool.shutdown(wait=True, cancel_futures=True)
             self._pool = None
@@ -483,6 +504,15 @@ class Executor:
     def __repr__(self) -> str:
         where = {"local": "in this process", "processes": f"{self.workers} processes"}
         return f"Executor({where.get(self.kind, f'dask {self.dask}')})"
+
+
+def _start_workers(pool, workers: int) -> None:
+    """Start every worker of a fresh pool (each submit starts one while none is idle)."""
+    try:
+        for fut in [pool.submit(os.getpid) for _ in range(workers)]:
+            fut.result()
+    except Exception:  # noqa: BLE001 -- a broken or closed pool: the caller's submit says so
+        pass
 
 
 def _process_pool(workers: int, preload: tuple[str, ...]):
@@ -645,8 +675,14 @@ def sweep(
 
 def _run(fn, todo, ex: Executor, checkpoint, result: SweepResult, label: str) -> None:
     futures: dict[Any, str] = {}
+    todo = list(todo)
     with Progress(len(todo), label) as bar:
         try:
+            while todo and ex.starting:
+                # The workers are not up yet: this process takes the first points itself.
+                key, item = todo.pop(0)
+                _collect(_LocalFuture(fn, (item,), {}), key, checkpoint, result)
+                bar.update()
             for key, item in todo:
                 futures[ex.submit(fn, item)] = key
             for fut in ex.as_completed(list(futures)):

@@ -29,15 +29,18 @@ higher point's limit as well: a feasible start.  The lowest point is solved from
 the highest finished, verified point below it, with ``warm_starts`` starts (the
 neighbour's design first, see :func:`seatopt.solve.solve`).  With W workers a wave of W
 points moves up the range, each started from the best-placed finished point, so only one
-point is solved cold (more where the lowest points do not verify).  A cold solve with
-several starts takes several times a warm one; with a worker to spare it is paired with a
-single-start solve of the same point, the wave goes on from whichever finishes first, and
-the better of the two is kept (noted under ``seed``).
+point is solved cold (more where the lowest points do not verify).  While worker
+processes start (:attr:`seatopt.executor.Executor.starting`, about 2 s of imports), this
+process solves the lowest points itself, the cold one first.  Where a cold point still
+goes to a worker, a cold solve with several starts takes several times a warm one; with a
+worker to spare it is paired with a single-start solve of the same point, the wave goes on
+from whichever finishes first, and the better of the two is kept (noted under ``seed``).
 
-The least objective cannot rise when the limit is relaxed.  Once every point is done, a
-verified point worse (by more than 0.1 %) than a verified point below it has stopped in a
-worse local optimum: it is solved once more from its lower neighbour's design and the
-better of the two is kept (the attempt is recorded under ``repair``).
+The least objective cannot rise when the limit is relaxed.  Once every point is started,
+a verified point worse (by more than 0.1 %) than a verified point below it has stopped in
+a worse local optimum: it is solved once more from its lower neighbour's design (unless
+it started from there: the solve is deterministic) and the better of the two is kept (the
+attempt is recorded under ``repair``).
 
 Marks
 -----
@@ -538,15 +541,17 @@ def _repairs(spec: FrontSpec, points: dict[int, dict], busy: set[int]) -> list[t
     The least objective cannot rise when the limit is relaxed (the feasible set grows), so
     a verified point worse than a verified point below it (by more than 0.1 %) stopped in a
     worse local optimum; its lower neighbour's design is a feasible start that may find the
-    better one.  Each point is repaired at most once, and never from a point that itself
-    waits for a repair or is being solved.
+    better one.  Each point is repaired at most once, never from the start it was solved
+    from, and never from a point that itself waits for a repair or is being solved.
     """
     good = sorted(_verified(points))
     out = []
     pending: set[int] = set()
     for lo, hi in zip(good, good[1:], strict=False):
         worse = _objective(spec, points[hi]) > _objective(spec, points[lo]) * (1 + 1e-3)
-        if worse and "repair" not in points[hi] and hi not in busy:
+        # The solve is deterministic: from the start it already had, it would only repeat.
+        same = points[hi].get("warm_start_from") == lo
+        if worse and not same and "repair" not in points[hi] and hi not in busy:
             if lo not in pending and lo not in busy:
                 out.append((hi, lo))
             pending.add(hi)
@@ -624,18 +629,24 @@ def pareto(
     todo = n - len(points) + (1 if optimum and opt is None else 0)
     try:
         with Progress(todo, label) as bar:
+
+            def record(key: str, point: dict, i: int | None) -> None:
+                nonlocal opt
+                if i is None:
+                    opt = point
+                if checkpoint is not None:
+                    checkpoint.add(key, point)
+                bar.update()
+
+            while ex.starting and (done := run.solve_here()) is not None:
+                record(*done)  # the workers are not up yet: this process takes a point
             if optimum and opt is None:
                 run.submit(None, None)
             while True:
                 run.fill(_capacity(ex), bar)
                 if not run.running:
                     break
-                key, point, i = run.finish(next(iter(ex.as_completed(list(run.running)))))
-                if i is None:
-                    opt = point
-                if checkpoint is not None:
-                    checkpoint.add(key, point)
-                bar.update()
+                record(*run.finish(next(iter(ex.as_completed(list(run.running))))))
     except KeyboardInterrupt:
         front.interrupted = True
         ex.cancel(list(run.running))
@@ -676,14 +687,27 @@ class _Sweep:
     points: dict[int, dict] = field(default_factory=dict)
     running: dict[Any, tuple[int | None, int | None, str]] = field(default_factory=dict)
 
-    def submit(self, i: int | None, start_from: int | None, kind: str = "point") -> None:
-        """Start point ``i`` (None: the unmodified problem) from point ``start_from``."""
+    def submit(self, i: int | None, start_from: int | None, kind: str = "point", ex=None):
+        """Start point ``i`` (None: the unmodified problem) from point ``start_from``, on
+        ``ex`` (default: the sweep's executor); returns the future."""
         spec = self.spec
         problem = self.sizing if i is None else variant(self.sizing, spec, spec.limits[i])
         start = None if start_from is None else self.points[start_from]["record"]["design"]
         starts = self.starts if start is None and kind == "point" else self.warm_starts
-        fut = self.ex.submit(solve_point, problem, starts, self.sweep, start)
+        fut = (ex or self.ex).submit(solve_point, problem, starts, self.sweep, start)
         self.running[fut] = (i, start_from, kind)
+        return fut
+
+    def solve_here(self) -> tuple[str, dict, int | None] | None:
+        """Solve the next scheduled point in this process, as :meth:`finish` returns it;
+        None when no point is left to start."""
+        from .executor import Executor
+
+        n = len(self.spec.limits)
+        pick = _schedule(n, set(self.points), _verified(self.points), 0, self.warm)
+        if pick is None:
+            return None
+        return self.finish(self.submit(*pick, ex=Executor()))
 
     def fill(self, workers: int, bar) -> None:
         """Start points, then repairs, until every worker is busy or nothing is ready.

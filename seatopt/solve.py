@@ -840,7 +840,10 @@ def solve(
     first = None
     if start is not None:
         first = _exact_row(problem, free, _scaled(free, start), sweep_start)
-    edge = _edge_profile(problem, free, sweep_start)
+    # A feasible start with no further starts to screen for needs no edge profile (about
+    # 40 exact runs, half a warm Pareto point's time).
+    lone = first is not None and first[0] <= 1e-9 and starts <= 1
+    edge = [] if lone else _edge_profile(problem, free, sweep_start)
     if first is None and edge:
         # The stiffest, roomiest edge design (the constant-force seat's neighbour) goes
         # first whatever its objective: measured, it leads to the best basin more often
@@ -897,9 +900,25 @@ def solve(
             cand = _from_start(*again, trust=_PROBE_TRUST)
             if cand is not None and (best is None or _better(cand, best)):
                 best = cand
+    if start is not None and _left_the_start(first, best):
+        first = _exact_row(problem, free, first[2], sweep)  # the sweep ``best`` was judged on
+    if start is not None and _left_the_start(first, best):
+        # The NLP wandered from a feasible start into a worse basin (seen on Pareto fronts,
+        # where the start is the neighbour's optimum): solve again within a trust region.
+        again = (problem, free, first[2], first[3], sweep, max_rounds, verbose)
+        cand = _from_start(*again, trust=_PROBE_TRUST)
+        if cand is not None and (best is None or _better(cand, best)):
+            best = cand
     if best is None:
         return _failed(problem, "IPOPT failed from every start", t_start)
     return _result(problem, free, best, t_start, 1 + probes)
+
+
+def _left_the_start(first, best: dict | None) -> bool:
+    """Whether a feasible start's exact objective beats the solve's best answer."""
+    if first is None or first[0] > 1e-9:
+        return False
+    return best is None or best["violation"] > 1e-9 or best["objective"] > first[1] * (1 + 1e-6)
 
 
 def _axis_problems(problem: Sizing) -> list[Sizing]:
@@ -1076,7 +1095,11 @@ def _from_start(
             # With every worst timing seen and the horizon long enough, a disagreement of
             # the NLP with the exact run is the discretisation's (refine the mesh, up to
             # 4 times) or else the smooth model's error (back off the exceeded limit).
-            if not _figures_agree(cand) and method.intervals < 4 * problem.method.intervals:
+            # A bottoming exact run disagrees by its impact, which no finer mesh of the
+            # smooth model resolves: the limit is backed off first.
+            bottomed = any(e.bottomed for e in exact)
+            fine = method.intervals >= 4 * problem.method.intervals
+            if not (bottomed or fine or _figures_agree(cand)):
                 method, changed = replace(method, intervals=2 * method.intervals), True
             elif _back_off(problem, exact, backoff):
                 continue  # keep nlp and w: only the limits move

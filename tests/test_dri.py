@@ -64,9 +64,10 @@ def test_bad_input():
 @pytest.mark.slow
 def test_vertical_absorber_with_a_dri_limit_against_a_scan():
     """The shipped least-mass vertical absorber with a DRI limit.  Independent reference:
-    a scan of crush forces at the full 8 in (the longest stroke is the lightest for a given
-    force here, and the DRI rises with the force) keeping those that do not bottom; the
-    least DRI among them, d*, is the least any design in the box can have.  A limit of
+    the crush forces at the full 8 in (the longest stroke is the lightest for a given
+    force here, and the DRI rises with the force): a scan brackets the least force that
+    does not bottom (a stronger absorber strokes less) and bisection narrows it to 1e-9
+    of the force; the DRI there, d*, is the least any design in the box can have.  A limit of
     d* + 5 must leave the optimum where it was without one (the DRI is not active, and the
     result reports it, computed exactly); a limit of d* − 0.5 must be ``infeasible`` with
     the DRI named as violated."""
@@ -81,13 +82,21 @@ def test_vertical_absorber_with_a_dri_limit_against_a_scan():
     m = 90.718474
     sizing = build_sizing(load_sizing("problems/min-mass-vertical-crushable.toml"))
     pulse = sizing.load_cases[0].pulse
-    d_star = np.inf
-    for f in np.linspace(15.0, 20.0, 51) * G * m:
+
+    def run(f):
         seat = seats.Crushable(crush_force=f, stroke=8 * 0.0254, k=1e7)
-        tr = simulate(seat, pulse, mass=m, weight=True, dt_out=2e-4)
-        if not tr.bottomed:
-            d_star = min(d_star, dri_of(tr.t, tr.occupant))
-    assert np.isfinite(d_star)
+        return simulate(seat, pulse, mass=m, weight=True, dt_out=2e-4)
+
+    forces = np.linspace(15.0, 20.0, 51) * G * m
+    holds = [not run(f).bottomed for f in forces]
+    assert holds[-1] and not holds[0]
+    hi = forces[holds.index(True)]
+    lo = forces[holds.index(True) - 1]
+    while hi - lo > 1e-9 * hi:
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if not run(mid).bottomed else (mid, hi)
+    edge = run(hi)
+    d_star = dri_of(edge.t, edge.occupant)
     free = solve(replace(sizing, axes=(replace(sizing.axes[0], dri_limit=d_star + 5),)))
     plain = solve(sizing)
     assert free.status == "optimal"

@@ -13,6 +13,8 @@ import json
 import math
 import os
 import stat
+import threading
+import time
 from pathlib import Path
 
 import pytest
@@ -74,12 +76,49 @@ def test_same_results_in_process_in_processes_and_on_dask(tmp_path):
             _check(sweep(_root, ITEMS, executor=ex, checkpoint=tmp_path / "c.jsonl"))
 
 
+def _pids(folder: Path, x: int) -> set[int]:
+    return {int(p.name.split("_")[2]) for p in folder.glob(f"ran_{x}_*")}
+
+
 def test_processes_run_elsewhere(tmp_path):
-    """With workers=2 the points run in processes other than this one."""
+    """With workers=2, once the workers are up, the points run in processes other than
+    this one."""
     with Executor(workers=2) as ex:
+        while ex.starting:
+            time.sleep(0.01)
         sweep(_marked_root, [(str(tmp_path), x) for x in (1, 4, 9)], executor=ex)
     pids = {int(p.name.split("_")[2]) for p in tmp_path.glob("ran_*")}
     assert pids and os.getpid() not in pids
+
+
+_RELEASE = threading.Event()
+
+
+def _release_after(item: tuple[str, int]) -> dict:
+    """A point that lets the held-back workers start once it has run."""
+    out = _marked_root(item)
+    _RELEASE.set()
+    return out
+
+
+def test_first_points_run_here_while_the_workers_start(tmp_path, monkeypatch):
+    """While the worker processes start, the sweep runs points in this process instead of
+    waiting.  The workers' start is held back until the first point has run, so that
+    point is certainly run here; the results are those of an in-process sweep."""
+    real = ex_mod._start_workers
+
+    def held_back(pool, workers):
+        _RELEASE.wait(timeout=60)
+        real(pool, workers)
+
+    _RELEASE.clear()
+    monkeypatch.setattr(ex_mod, "_start_workers", held_back)
+    items = [(str(tmp_path), x) for x in ITEMS]
+    with Executor(workers=2) as ex:
+        assert ex.starting
+        res = sweep(_release_after, items, executor=ex)
+    _check(res)
+    assert _pids(tmp_path, ITEMS[0]) == {os.getpid()}
 
 
 def test_local_future_interface():

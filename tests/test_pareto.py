@@ -158,6 +158,20 @@ def test_a_point_worse_than_one_below_is_repaired_once():
     assert pareto._repairs(spec, points, set()) == []
 
 
+def test_a_point_is_not_repaired_from_the_start_it_had():
+    """A solve is deterministic: a point started from its lower neighbour and still worse
+    would only repeat its answer from there, so it is not solved again."""
+    spec = pareto.front_spec(_step_problem(), "stroke", "peak_g", 3, 0.1, 0.3)
+    points = {
+        0: {"x": 0.1, "y": 20.0, "status": "optimal"},
+        1: {"x": 0.2, "y": 15.0, "status": "optimal", "warm_start_from": 0},
+        2: {"x": 0.3, "y": 15.5, "status": "optimal", "warm_start_from": 1},
+    }
+    assert pareto._repairs(spec, points, set()) == []
+    points[2]["warm_start_from"] = 0
+    assert pareto._repairs(spec, points, set()) == [(2, 1)]
+
+
 def _fake_record(sizing: Sizing) -> dict:
     """A point record of the closed-form front (the sweep machinery under test, not the
     optimiser)."""
