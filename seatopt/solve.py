@@ -276,6 +276,7 @@ class _Exact:
     t_stroke: float  # when the largest stroke is reached (for the horizon)
     kinks: dict = field(default_factory=dict)  # timing -> kink times of that run
     windows: dict = field(default_factory=dict)  # timing -> [_Window] of that run
+    cut_windows: dict = field(default_factory=dict)  # the same, cut at unloadings
     dri: float = 0.0  # the largest DRI over the timings (0 unless the axis limits it)
 
 
@@ -298,9 +299,21 @@ class _Window:
         return min(self.t_next, self.t0 + 1.25 * reach + 0.02)
 
 
-def _windows(pulse: pulses.Pulse, tr) -> list[_Window]:
-    """The exact run's windows: one for a single deceleration, one per pulse of a
-    :class:`~seatopt.pulses.Sequence` (later ones with the state the run reached)."""
+def _windows(pulse: pulses.Pulse, tr, split: bool = False) -> list[_Window]:
+    """The exact run's windows: one per pulse of a :class:`~seatopt.pulses.Sequence` (one
+    for a single deceleration), later ones with the state the run reached.
+
+    With ``split``, a window is also cut where the seat unloads before its largest
+    stroke (it reloads later).  The NLP's memoryless force law is exact while the seat
+    loads; after an unloading it would retrace the plateau instead of the elastic line.
+    From the cut on, the fixed memory of a later window (the largest distortion so far)
+    is exact until the seat unloads again.  Measured on Table I transport 50 ft/s: the
+    least-peak seat (19.5 Hz) yields, unloads at 0.2 mm past its elastic limit and
+    reloads 15 ms later; one memoryless window misread its stroke by about 0.8 mm.  The
+    cuts cost NLP size and IPOPT iterations, so the solver uses them only once an uncut
+    round fails to verify (see :func:`_from_start`); not with a spine model, whose states
+    a cut would restart.
+    """
     parts = pulse.pulses if isinstance(pulse, pulses.Sequence) else (pulse,)
     starts = [0.0] + [p.start for p in parts[1:]]
     out = []
@@ -308,15 +321,24 @@ def _windows(pulse: pulses.Pulse, tr) -> list[_Window]:
         t0, t_next = starts[k], (starts[k + 1] if k + 1 < len(parts) else math.inf)
         inside = (tr.t >= t0) & (tr.t < t_next)
         t_top = float(tr.t[inside][np.argmax(tr.x[inside])]) if inside.any() else t0
-        state = {}
-        if k > 0:
-            state = dict(
-                x0=float(np.interp(t0, tr.t, tr.x)),
-                v0=float(np.interp(t0, tr.t, tr.v)),
-                x_max=float(np.interp(t0, tr.t, tr.x_max)),
-            )
-        out.append(_Window(t0, t_next, part.end, t_top, **state))
+        cuts = [e.t for e in tr.events if e.kind == "unloading" and t0 < e.t < t_top]
+        bounds = [t0, *(cuts[:_MAX_CUTS] if split else []), t_next]
+        for a, b in zip(bounds, bounds[1:], strict=False):
+            state = _state_of(tr, a) if (k > 0 or a > t0) else {}
+            out.append(_Window(a, b, part.end, t_top if b == t_next else b, **state))
     return out
+
+
+_MAX_CUTS = 3  # unloadings before the largest stroke that start a window of their own
+
+
+def _state_of(tr, t: float) -> dict:
+    """(x0, v0, x_max) of a run at one of its sample times (a pulse start or an event)."""
+    return dict(
+        x0=float(np.interp(t, tr.t, tr.x)),
+        v0=float(np.interp(t, tr.t, tr.v)),
+        x_max=float(np.interp(t, tr.t, tr.x_max)),
+    )
 
 
 def _exact_case(problem: Sizing, values: dict, case: LoadCase, sweep: int) -> _Exact:
@@ -336,6 +358,10 @@ def _exact_case(problem: Sizing, values: dict, case: LoadCase, sweep: int) -> _E
         t_stroke=float(top.t[int(np.argmax(top.x))]),
         kinks={start: tuple(e.t for e in tr.events) for start, tr in runs},
         windows={start: _windows(_scenario_pulse(case, start), tr) for start, tr in runs},
+        cut_windows={
+            start: _windows(_scenario_pulse(case, start), tr, split=not dri_on)
+            for start, tr in runs
+        },
         dri=max(_dri(tr, problem.g) for _, tr in runs) if dri_on else 0.0,
     )
 
@@ -397,6 +423,7 @@ class _Scen:
     x0: float | None = None
     v0: float | None = None
     x_max: float | None = None
+    cut: bool = False  # a window of the run cut at unloadings (see _windows)
     s_ref: np.ndarray | None = None  # the design the start state is linearised about
     jac: np.ndarray | None = None  # d(x0, v0, x_max)/ds there (3 × n)
 
@@ -592,7 +619,11 @@ class _NLP:
         if fallback and stats["return_status"] not in _CONVERGED:
             w, _ = self._run("cold", w0, 0.05)
             w, stats = self._run("cold", w, _EPS[0])
-        if stats["return_status"] in _CONVERGED:
+        # Windows cut at unloadings (see _windows) start on a kink of the memory law, where
+        # the narrow band costs IPOPT 50-90 iterations instead of 10-20.  Measured on
+        # transport 50 and 130 ft/s: 2.2 s of 3.5 s of IPOPT, for 0.005 % of objective.
+        narrow = not any(sc.cut for sc in self.scens)
+        if narrow and stats["return_status"] in _CONVERGED:
             # Narrower still: with the mesh's knots at the exact kinks, the softplus band
             # then lies inside one interval and the NLP's optimum converges to the exact
             # one instead of stopping ~1e-4 short of it (the 0.005 band's own error).
@@ -778,27 +809,32 @@ def _regula_falsi(fits, top, target: float, iterations: int = 8):
     return best
 
 
-def _case_scens(i: int, e: _Exact, start: float | None) -> list[_Scen]:
-    """The scenarios of load case i at one secondary timing: one per deceleration."""
+def _case_scens(i: int, e: _Exact, start: float | None, cut: bool) -> list[_Scen]:
+    """The scenarios of load case i at one secondary timing: one per deceleration (per
+    piece of it between unloadings, with ``cut``)."""
     kinks = e.kinks.get(start, ())
+    windows = (e.cut_windows if cut else e.windows)[start]
     return [
-        _Scen(i, start, w.t_end(), kinks, k, w.t0, w.x0, w.v0, w.x_max)
-        for k, w in enumerate(e.windows[start])
+        _Scen(i, start, w.t_end(), kinks, k, w.t0, w.x0, w.v0, w.x_max, cut)
+        for k, w in enumerate(windows)
     ]
 
 
-def _scenarios(problem: Sizing, exact: list[_Exact], extra=()) -> list[_Scen]:
+def _scenarios(problem: Sizing, exact: list[_Exact], extra=(), cut=False) -> list[_Scen]:
     out = []
     for i, (case, e) in enumerate(zip(problem.load_cases, exact, strict=True)):
         starts = {e.peak_start, e.stroke_start} if case.worst else {None}
         for start in sorted(starts, key=lambda v: -1.0 if v is None else v):
-            out += _case_scens(i, e, start)
+            out += _case_scens(i, e, start, cut)
     for i, start in extra:
-        if not any(
-            sc.case == i and sc.start is not None and abs(sc.start - start) < 1e-9 for sc in out
-        ):
-            out += _case_scens(i, exact[i], start)
+        if not any(sc.case == i and _same_start(sc.start, start) for sc in out):
+            out += _case_scens(i, exact[i], start, cut)
     return out
+
+
+def _cuts_differ(exact: list[_Exact]) -> bool:
+    """Whether any exact run unloads before its largest stroke (see :func:`_windows`)."""
+    return any(len(e.cut_windows[k]) != len(e.windows[k]) for e in exact for k in e.windows)
 
 
 def solve(
@@ -885,19 +921,25 @@ def solve(
         # A probe runs on a coarse mesh: it only has to tell whether this basin is better.
         coarse = replace(problem, method=replace(problem.method, intervals=_coarse(problem)))
         probe = _from_start(coarse, free, s0, exact0, sweep, 1, verbose, _PROBE, False)
-        tried.append(s0)
         if probe is None:
+            tried.append(s0)
             continue
-        tried.append(probe["s"])
+        # A probe that ends next to a design already solved found no new basin.
+        known = min(np.max(np.abs(probe["s"] - t)) for t in tried) < _NEAR
+        tried += [s0, probe["s"]]
         if best is None or (
-            probe["violation"] < _PROBE_SLACK
+            not known
+            and _promising(coarse, probe)
             and probe["objective"] < best["objective"] * (1 - 1e-4)
         ):
             # Pursued within a trust region about the probe's design: the full mesh's
             # first rounds would otherwise leave the probe's basin (measured on transport
             # 50 ft/s, whose best basin is a narrow one at 19.5 Hz).
             again = (problem, free, probe["s"], probe["exact"], sweep, max_rounds, verbose)
-            cand = _from_start(*again, trust=_PROBE_TRUST)
+            cut = probe["violation"] >= _PROBE_SLACK  # pursued for its cuts: start cut
+            cand = _from_start(*again, trust=_PROBE_TRUST, cut=cut)
+            if cand is not None:
+                tried.append(cand["s"])
             if cand is not None and (best is None or _better(cand, best)):
                 best = cand
     if start is not None and _left_the_start(first, best):
@@ -919,6 +961,16 @@ def _left_the_start(first, best: dict | None) -> bool:
     if first is None or first[0] > 1e-9:
         return False
     return best is None or best["violation"] > 1e-9 or best["objective"] > first[1] * (1 + 1e-6)
+
+
+def _promising(problem: Sizing, probe: dict) -> bool:
+    """Whether a probe's design is near enough feasible to pursue: within
+    :data:`_PROBE_SLACK`, or within :data:`_PROBE_SLACK_CUT` when the probe's memoryless
+    NLP modelled its design's run wrongly (the exact run unloads before its largest
+    stroke, see :func:`_windows`), so that its excess says little about the basin."""
+    if probe["violation"] < _PROBE_SLACK:
+        return True
+    return probe["violation"] < _PROBE_SLACK_CUT and _cuts_differ(probe["exact"])
 
 
 def _axis_problems(problem: Sizing) -> list[Sizing]:
@@ -1011,6 +1063,9 @@ _PROBE = {"ipopt.max_iter": 40}
 # cargo 130 ft/s problem: a probe at 1.2 % over pointed to a basin whose full solve was
 # worse than the incumbent, at twice the cost of the whole solve; so only near-feasible.
 _PROBE_SLACK = 1e-3
+# Measured on transport 50 ft/s: the probe into the 19.5 Hz basin overran by 0.85 % on a
+# memoryless window; cut at its unloading, the pursued solve verified.
+_PROBE_SLACK_CUT = 2e-2
 _PROBE_TRUST = 0.1  # a probe that needs more is not converging to anything good
 
 
@@ -1034,13 +1089,25 @@ def _exact_row(problem: Sizing, free: list[_Free], s: np.ndarray, sweep: int):
 
 
 def _from_start(
-    problem, free, s0, exact0, sweep, max_rounds, verbose, options=None, fallback=True, trust=None
+    problem,
+    free,
+    s0,
+    exact0,
+    sweep,
+    max_rounds,
+    verbose,
+    options=None,
+    fallback=True,
+    trust=None,
+    cut=False,
 ):
     """One start: solve, verify, exchange timings and back off until verified.  Without
-    ``fallback`` IPOPT only gets its warm start (see :meth:`_NLP.solve`)."""
+    ``fallback`` IPOPT only gets its warm start (see :meth:`_NLP.solve`); with ``cut``
+    the windows are cut at unloadings from the first round on (else from the first round
+    that fails to verify on a run that unloads, see :func:`_windows`)."""
     backoff: dict = {}
     extra: list = []
-    scens = _linearised(problem, free, s0, _scenarios(problem, exact0))
+    scens = _linearised(problem, free, s0, _scenarios(problem, exact0, cut=cut))
     best = None
     method = problem.method
     s_trust = np.asarray(s0, dtype=float)
@@ -1090,7 +1157,11 @@ def _from_start(
         short = _horizon_short(scens, exact)
         if stats["return_status"] not in _CONVERGED and not short:
             break  # neither a new timing nor a back-off helps a problem IPOPT cannot solve
-        changed = _exchange(problem, scens, exact, extra) or _states_moved(scens, exact, s)
+        changed = _exchange(problem, scens, exact, extra) or _states_moved(
+            problem, scens, exact, s
+        )
+        if not (cut or cand["verified"]) and _cuts_differ(exact):
+            cut = changed = True  # the memoryless law misread an unloading: cut there
         if not (short or changed):
             # With every worst timing seen and the horizon long enough, a disagreement of
             # the NLP with the exact run is the discretisation's (refine the mesh, up to
@@ -1105,7 +1176,7 @@ def _from_start(
                 continue  # keep nlp and w: only the limits move
         if not (changed or short):
             break
-        scens = _linearised(problem, free, s, _scenarios(problem, exact, extra))
+        scens = _linearised(problem, free, s, _scenarios(problem, exact, extra, cut))
         s0, nlp, w = s, None, None
     return best
 
@@ -1137,9 +1208,9 @@ def _linearised(problem: Sizing, free: list[_Free], s: np.ndarray, scens: list[_
         for k in later:
             sc = scens[k]
             case = problem.load_cases[sc.case]
-            w = _exact_case_at(problem, values, case, sc.start)[sc.window]
+            x0, v0, x_max = _state_at(problem, values, case, sc.start, sc.t0)
             columns[k].append(
-                [(w.x0 - sc.x0) / step, (w.v0 - sc.v0) / step, (w.x_max - sc.x_max) / step]
+                [(x0 - sc.x0) / step, (v0 - sc.v0) / step, (x_max - sc.x_max) / step]
             )
     return [
         replace(sc, s_ref=s.copy(), jac=np.array(columns[k]).T) if k in columns else sc
@@ -1147,15 +1218,19 @@ def _linearised(problem: Sizing, free: list[_Free], s: np.ndarray, scens: list[_
     ]
 
 
-def _exact_case_at(problem: Sizing, values: dict, case: LoadCase, start) -> list[_Window]:
-    """The windows of one exact run of a load case at one secondary timing."""
-    return _windows(_scenario_pulse(case, start), _run(problem, values, case, start))
+def _state_at(problem: Sizing, values: dict, case: LoadCase, start, t0: float) -> tuple:
+    """(x, v, x_max) of the exact run of a design on a load case at time t0, exactly (the
+    run stops there)."""
+    tr = _run(problem, values, case, start, t_end=t0)
+    return float(tr.x[-1]), float(tr.v[-1]), float(tr.x_max[-1])
 
 
-def _run(problem: Sizing, values: dict, case: LoadCase, start: float | None, fine=False):
+def _run(
+    problem: Sizing, values: dict, case: LoadCase, start: float | None, fine=False, t_end=None
+):
     """The exact simulation of a design on a load case at one secondary timing; ``fine``
     adds a 0.2 ms output grid, for the spine model's input (the occupant deceleration is
-    smooth between events but not linear)."""
+    smooth between events but not linear); ``t_end`` stops it early."""
     axis = problem.axis(case.axis)
     seat = axis.seat(values[axis.name], problem.mass, 1e-4)
     return simulate(
@@ -1166,6 +1241,7 @@ def _run(problem: Sizing, values: dict, case: LoadCase, start: float | None, fin
         v0=case.v0,
         g=problem.g,
         dt_out=2e-4 if fine else None,
+        t_end=t_end,
     )
 
 
@@ -1180,31 +1256,57 @@ def _horizon_short(scens: list[_Scen], exact: list[_Exact]) -> bool:
 
 
 def _window_of(sc: _Scen, exact: list[_Exact]) -> _Window | None:
-    windows = exact[sc.case].windows
-    key = next(
-        (
-            k
-            for k in windows
-            if k == sc.start
-            or (k is not None and sc.start is not None and abs(k - sc.start) < 1e-9)
-        ),
-        "none",
-    )
-    return None if key == "none" else windows[key][sc.window]
+    """The exact run's window that starts where the scenario does (None: none does, the
+    run's windows were cut elsewhere)."""
+    windows = _windows_of(sc, exact)
+    return next((w for w in windows if abs(w.t0 - sc.t0) < 1e-9), None)
 
 
-def _states_moved(scens: list[_Scen], exact: list[_Exact], s: np.ndarray) -> bool:
-    """Whether the state a later deceleration starts from, as the NLP predicted it for
-    design ``s`` (see :func:`_linearised`), misses the exact run's by more than 0.2 mm or
-    2 cm/s: the fixed point is not reached yet."""
+def _windows_of(sc: _Scen, exact: list[_Exact]) -> list[_Window]:
+    """The exact run's windows at the scenario's secondary timing."""
+    e = exact[sc.case]
+    for k, windows in (e.cut_windows if sc.cut else e.windows).items():
+        if _same_start(k, sc.start):
+            return windows
+    return []
+
+
+def _states_moved(problem: Sizing, scens: list[_Scen], exact: list[_Exact], s) -> bool:
+    """Whether the scenarios no longer match the exact run of design ``s``: its windows
+    were cut differently (an unloading cut appeared, vanished or moved by more than
+    :data:`_CUT_MOVE`), or the state a later window starts from, as the NLP predicted it
+    (see :func:`_linearised`), misses the exact run's by more than 0.2 mm or 2 cm/s: the
+    fixed point is not reached yet."""
+    values = _values(problem, _free_variables(problem), s)
     for sc in scens:
-        w = _window_of(sc, exact)
-        if sc.x0 is None or w is None:
+        windows = _windows_of(sc, exact)
+        mine = [o for o in scens if o.case == sc.case and _same_start(o.start, sc.start)]
+        if len(windows) != len(mine):
+            return True
+        if sc.x0 is None:
             continue
+        w = _window_of(sc, exact)
+        if w is None:
+            if min(abs(o.t0 - sc.t0) for o in windows) > _CUT_MOVE:
+                return True
+            case = problem.load_cases[sc.case]
+            state = _state_at(problem, values, case, sc.start, sc.t0)
+        else:
+            state = (w.x0, w.v0, w.x_max)
         x0, v0, x_max = (float(v) for v in sc.start_state(s))
-        if abs(w.x0 - x0) > 2e-4 or abs(w.x_max - x_max) > 2e-4 or abs(w.v0 - v0) > 2e-2:
+        if abs(state[0] - x0) > 2e-4 or abs(state[2] - x_max) > 2e-4 or abs(state[1] - v0) > 2e-2:
             return True
     return False
+
+
+# How far an unloading cut may drift from the exact run's before the scenarios are rebuilt.
+# A cut a little early is still exact (the fixed memory yields again beyond it); one late
+# leaves a short unloading to the memoryless law.
+_CUT_MOVE = 1e-3
+
+
+def _same_start(a: float | None, b: float | None) -> bool:
+    return a == b or (a is not None and b is not None and abs(a - b) < 1e-9)
 
 
 def _better(a, b) -> bool:

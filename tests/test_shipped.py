@@ -81,10 +81,6 @@ PINNED: dict[str, Pinned] = {
 # Solver failures still open at the hand-over (xfail strict: each must start passing, and
 # then this entry goes, once the solver is fixed).
 SOLVER_FAILURES = {
-    "min-peak-transport-50.toml": (
-        "solver stops at the f_n = 30 Hz corner, a local optimum (8.8395 g), 1.03 % above the "
-        "brute-force optimum 8.7493 g at 19.5 Hz"
-    ),
     "min-mass-three-axis.toml": (
         "unverified: on the longitudinal case (first + second deceleration) the NLP's smooth "
         "hysteresis memory misreads the second deceleration's stroke by mm to cm (0.3048 m "
@@ -102,7 +98,10 @@ def _cases() -> list:
     ]
 
 
-FAST_CASE = "min-peak-cargo-50.toml"  # solves in 1-3 s: the default run's case
+# Solved in the default run (1-2 s each): cargo 50 ft/s, and transport 50 ft/s, whose
+# optimum lies in a narrow basin at 19.5 Hz that only a window cut at the seat's early
+# unloading verifies (see seatopt.solve._windows).
+FAST_CASES = ("min-peak-cargo-50.toml", "min-peak-transport-50.toml")
 
 
 def _solve(name: str):
@@ -115,11 +114,12 @@ def test_every_shipped_sizing_problem_has_a_pinned_optimum():
     assert shipped == sorted(PINNED), "pin the brute-force optimum of each new problem"
 
 
-def test_fast_shipped_case_reaches_its_pinned_optimum():
-    """One shipped problem in the default run: optimal, verified, within 1 % of its pinned
+@pytest.mark.parametrize("name", FAST_CASES)
+def test_fast_shipped_case_reaches_its_pinned_optimum(name: str):
+    """Shipped problems in the default run: optimal, verified, within 1 % of the pinned
     brute-force optimum (and not below it by more than the brute force's resolution)."""
-    _, result = _solve(FAST_CASE)
-    pinned = PINNED[FAST_CASE].value
+    _, result = _solve(name)
+    pinned = PINNED[name].value
     assert result.status == "optimal" and result.verified
     assert pinned * (1 - 1e-4) <= result.objective["value"] <= pinned * 1.01
 
