@@ -486,11 +486,13 @@ class Executor:
 
     def close(self) -> None:
         """Cancel work not started, wait for running calls, release the processes/client."""
-        if self._starter is not None:
-            self._starter.join()
-        if self._pool is not None:
-            self._pool.shutdown(wait=True, cancel_futures=True)
-            self._pool = None
+        try:
+            if self._starter is not None:
+                self._starter.join()
+        finally:
+            if self._pool is not None:
+                self._pool.shutdown(wait=True, cancel_futures=True)
+                self._pool = None
         if self._client is not None:
             self._client.close()
             self._client = None

@@ -39,8 +39,9 @@ from whichever finishes first, and the better of the two is kept (noted under ``
 The least objective cannot rise when the limit is relaxed.  Once every point is started,
 a verified point worse (by more than 0.1 %) than a verified point below it has stopped in
 a worse local optimum: it is solved once more from its lower neighbour's design (unless
-it started from there: the solve is deterministic) and the better of the two is kept (the
-attempt is recorded under ``repair``).
+it started from that very design, kept under ``start_design``: the solve is
+deterministic) and the better of the two is kept (the attempt is recorded under
+``repair``).
 
 Marks
 -----
@@ -549,8 +550,10 @@ def _repairs(spec: FrontSpec, points: dict[int, dict], busy: set[int]) -> list[t
     pending: set[int] = set()
     for lo, hi in zip(good, good[1:], strict=False):
         worse = _objective(spec, points[hi]) > _objective(spec, points[lo]) * (1 + 1e-3)
-        # The solve is deterministic: from the start it already had, it would only repeat.
-        same = points[hi].get("warm_start_from") == lo
+        # The solve is deterministic: from the design it already started from (the lower
+        # neighbour's, unless a repair or seed has replaced it since), it would repeat.
+        started = points[hi].get("start_design")
+        same = started is not None and started == points[lo].get("record", {}).get("design")
         if worse and not same and "repair" not in points[hi] and hi not in busy:
             if lo not in pending and lo not in busy:
                 out.append((hi, lo))
@@ -674,7 +677,8 @@ class _Sweep:
     """The state of one front's sweep (see :func:`pareto`).
 
     A running task is (index, start_from, kind): ``"point"`` (a point's solve), ``"quick"``
-    (a cold point's single-start companion, see :meth:`fill`) or ``"repair"``.
+    (a cold point's single-start companion, see :meth:`fill`) or ``"repair"``; ``designs``
+    holds the start design of each running task.
     """
 
     ex: Any
@@ -686,6 +690,7 @@ class _Sweep:
     warm: bool
     points: dict[int, dict] = field(default_factory=dict)
     running: dict[Any, tuple[int | None, int | None, str]] = field(default_factory=dict)
+    designs: dict[Any, dict | None] = field(default_factory=dict)
 
     def submit(self, i: int | None, start_from: int | None, kind: str = "point", ex=None):
         """Start point ``i`` (None: the unmodified problem) from point ``start_from``, on
@@ -696,11 +701,18 @@ class _Sweep:
         starts = self.starts if start is None and kind == "point" else self.warm_starts
         fut = (ex or self.ex).submit(solve_point, problem, starts, self.sweep, start)
         self.running[fut] = (i, start_from, kind)
+        self.designs[fut] = start
         return fut
 
     def solve_here(self) -> tuple[str, dict, int | None] | None:
         """Solve the next scheduled point in this process, as :meth:`finish` returns it;
-        None when no point is left to start."""
+        None when no point is left to start.
+
+        A cold point is solved here with all its starts and no single-start companion:
+        measured on the benchmark front, the companion's worker then duplicates 2 s of
+        work the wave does not need (10.1 s against 8.8 s).  The workers wait only if the
+        cold solve outlasts their start (about 2 s), worth pairing for cold solves over
+        about twice that."""
         from .executor import Executor
 
         n = len(self.spec.limits)
@@ -708,6 +720,10 @@ class _Sweep:
         if pick is None:
             return None
         return self.finish(self.submit(*pick, ex=Executor()))
+
+    def _cold_pair(self, pick: tuple[int, int | None]) -> bool:
+        """Whether a pick is a cold point worth a single-start companion solve."""
+        return pick[1] is None and self.warm and self.starts > self.warm_starts
 
     def fill(self, workers: int, bar) -> None:
         """Start points, then repairs, until every worker is busy or nothing is ready.
@@ -724,8 +740,7 @@ class _Sweep:
             pick = _schedule(n, started, _verified(self.points), len(busy), self.warm)
             if pick is not None:
                 self.submit(*pick)
-                cold = pick[1] is None and self.warm and self.starts > self.warm_starts
-                if cold and len(self.running) < workers:
+                if self._cold_pair(pick) and len(self.running) < workers:
                     self.submit(pick[0], None, "quick")
                     bar.total += 1
                 continue
@@ -741,6 +756,7 @@ class _Sweep:
         """Collect a finished future: (checkpoint key, point, index or None)."""
         i, start_from, kind = self.running.pop(fut)
         point = _finish(fut, self.sizing, self.spec, i, start_from)
+        point["start_design"] = self.designs.pop(fut, None)
         if i is None:
             return f"{self.spec.x}|{self.spec.y}|optimum", point, None
         twin = any(j == i for j, _, _ in self.running.values())

@@ -282,8 +282,9 @@ class _Exact:
 
 @dataclass(frozen=True)
 class _Window:
-    """One deceleration of a load case's pulse as the exact run met it: from t0 (the state
-    there, for a later deceleration of a sequence) to the next deceleration's start."""
+    """One deceleration of a load case's pulse as the exact run met it, or a piece of one
+    between unloadings (see :func:`_windows`): from t0 (with the state there, except for
+    the run's first window) to t_next, the next window's start."""
 
     t0: float
     t_next: float
@@ -292,6 +293,7 @@ class _Window:
     x0: float | None = None
     v0: float | None = None
     x_max: float | None = None
+    at_unloading: bool = False  # it starts where the seat unloads (a cut)
 
     def t_end(self) -> float:
         """The transcription's horizon: a quarter past the pulse or the largest stroke."""
@@ -311,8 +313,10 @@ def _windows(pulse: pulses.Pulse, tr, split: bool = False) -> list[_Window]:
     least-peak seat (19.5 Hz) yields, unloads at 0.2 mm past its elastic limit and
     reloads 15 ms later; one memoryless window misread its stroke by about 0.8 mm.  The
     cuts cost NLP size and IPOPT iterations, so the solver uses them only once an uncut
-    round fails to verify (see :func:`_from_start`); not with a spine model, whose states
-    a cut would restart.
+    round fails to verify or for a probe whose run unloads (see :func:`_from_start`); not
+    with a spine model, whose states a cut would restart.  Cuts closer than
+    :data:`_CUT_GAP` to the window's start, to each other or to the largest stroke are
+    dropped: they would only make windows too short to mesh.
     """
     parts = pulse.pulses if isinstance(pulse, pulses.Sequence) else (pulse,)
     starts = [0.0] + [p.start for p in parts[1:]]
@@ -321,15 +325,20 @@ def _windows(pulse: pulses.Pulse, tr, split: bool = False) -> list[_Window]:
         t0, t_next = starts[k], (starts[k + 1] if k + 1 < len(parts) else math.inf)
         inside = (tr.t >= t0) & (tr.t < t_next)
         t_top = float(tr.t[inside][np.argmax(tr.x[inside])]) if inside.any() else t0
-        cuts = [e.t for e in tr.events if e.kind == "unloading" and t0 < e.t < t_top]
-        bounds = [t0, *(cuts[:_MAX_CUTS] if split else []), t_next]
+        bounds = [t0]
+        for e in tr.events if split else ():
+            if e.kind == "unloading" and bounds[-1] + _CUT_GAP < e.t < t_top - _CUT_GAP:
+                bounds.append(e.t)
+        bounds = [*bounds[: _MAX_CUTS + 1], t_next]
         for a, b in zip(bounds, bounds[1:], strict=False):
             state = _state_of(tr, a) if (k > 0 or a > t0) else {}
-            out.append(_Window(a, b, part.end, t_top if b == t_next else b, **state))
+            top = t_top if b == t_next else b
+            out.append(_Window(a, b, part.end, top, **state, at_unloading=a > t0))
     return out
 
 
 _MAX_CUTS = 3  # unloadings before the largest stroke that start a window of their own
+_CUT_GAP = 1e-3  # s; the shortest window a cut may make
 
 
 def _state_of(tr, t: float) -> dict:
@@ -359,9 +368,10 @@ def _exact_case(problem: Sizing, values: dict, case: LoadCase, sweep: int) -> _E
         kinks={start: tuple(e.t for e in tr.events) for start, tr in runs},
         windows={start: _windows(_scenario_pulse(case, start), tr) for start, tr in runs},
         cut_windows={
-            start: _windows(_scenario_pulse(case, start), tr, split=not dri_on)
-            for start, tr in runs
-        },
+            start: _windows(_scenario_pulse(case, start), tr, split=True) for start, tr in runs
+        }
+        if not dri_on
+        else {},
         dri=max(_dri(tr, problem.g) for _, tr in runs) if dri_on else 0.0,
     )
 
@@ -418,12 +428,12 @@ class _Scen:
     start: float | None
     t_end: float
     knots: tuple[float, ...] = ()
-    window: int = 0
     t0: float = 0.0
     x0: float | None = None
     v0: float | None = None
     x_max: float | None = None
-    cut: bool = False  # a window of the run cut at unloadings (see _windows)
+    cut: bool = False  # one of the run's windows cut at unloadings (see _windows)
+    at_unloading: bool = False  # it starts at such a cut
     s_ref: np.ndarray | None = None  # the design the start state is linearised about
     jac: np.ndarray | None = None  # d(x0, v0, x_max)/ds there (3 × n)
 
@@ -622,7 +632,7 @@ class _NLP:
         # Windows cut at unloadings (see _windows) start on a kink of the memory law, where
         # the narrow band costs IPOPT 50-90 iterations instead of 10-20.  Measured on
         # transport 50 and 130 ft/s: 2.2 s of 3.5 s of IPOPT, for 0.005 % of objective.
-        narrow = not any(sc.cut for sc in self.scens)
+        narrow = not any(sc.at_unloading for sc in self.scens)
         if narrow and stats["return_status"] in _CONVERGED:
             # Narrower still: with the mesh's knots at the exact kinks, the softplus band
             # then lies inside one interval and the NLP's optimum converges to the exact
@@ -813,10 +823,11 @@ def _case_scens(i: int, e: _Exact, start: float | None, cut: bool) -> list[_Scen
     """The scenarios of load case i at one secondary timing: one per deceleration (per
     piece of it between unloadings, with ``cut``)."""
     kinks = e.kinks.get(start, ())
+    cut = cut and bool(e.cut_windows)  # no cuts with a spine model
     windows = (e.cut_windows if cut else e.windows)[start]
     return [
-        _Scen(i, start, w.t_end(), kinks, k, w.t0, w.x0, w.v0, w.x_max, cut)
-        for k, w in enumerate(windows)
+        _Scen(i, start, w.t_end(), kinks, w.t0, w.x0, w.v0, w.x_max, cut, w.at_unloading)
+        for w in windows
     ]
 
 
@@ -832,9 +843,15 @@ def _scenarios(problem: Sizing, exact: list[_Exact], extra=(), cut=False) -> lis
     return out
 
 
-def _cuts_differ(exact: list[_Exact]) -> bool:
-    """Whether any exact run unloads before its largest stroke (see :func:`_windows`)."""
-    return any(len(e.cut_windows[k]) != len(e.windows[k]) for e in exact for k in e.windows)
+def _cuts_differ(exact: list[_Exact], scens: list[_Scen]) -> bool:
+    """Whether the exact run at some scenario's timing unloads before its largest stroke
+    (see :func:`_windows`)."""
+    for sc in scens:
+        e = exact[sc.case]
+        for k, windows in e.cut_windows.items():
+            if _same_start(k, sc.start) and len(windows) != len(e.windows[k]):
+                return True
+    return False
 
 
 def solve(
@@ -928,15 +945,13 @@ def solve(
         known = min(np.max(np.abs(probe["s"] - t)) for t in tried) < _NEAR
         tried += [s0, probe["s"]]
         if best is None or (
-            not known
-            and _promising(coarse, probe)
-            and probe["objective"] < best["objective"] * (1 - 1e-4)
+            not known and _promising(probe) and probe["objective"] < best["objective"] * (1 - 1e-4)
         ):
             # Pursued within a trust region about the probe's design: the full mesh's
             # first rounds would otherwise leave the probe's basin (measured on transport
             # 50 ft/s, whose best basin is a narrow one at 19.5 Hz).
             again = (problem, free, probe["s"], probe["exact"], sweep, max_rounds, verbose)
-            cut = probe["violation"] >= _PROBE_SLACK  # pursued for its cuts: start cut
+            cut = probe["violation"] >= _PROBE_SLACK and _unloads(probe)  # pursued for its cuts
             cand = _from_start(*again, trust=_PROBE_TRUST, cut=cut)
             if cand is not None:
                 tried.append(cand["s"])
@@ -963,14 +978,20 @@ def _left_the_start(first, best: dict | None) -> bool:
     return best is None or best["violation"] > 1e-9 or best["objective"] > first[1] * (1 + 1e-6)
 
 
-def _promising(problem: Sizing, probe: dict) -> bool:
+def _promising(probe: dict) -> bool:
     """Whether a probe's design is near enough feasible to pursue: within
     :data:`_PROBE_SLACK`, or within :data:`_PROBE_SLACK_CUT` when the probe's memoryless
     NLP modelled its design's run wrongly (the exact run unloads before its largest
     stroke, see :func:`_windows`), so that its excess says little about the basin."""
     if probe["violation"] < _PROBE_SLACK:
         return True
-    return probe["violation"] < _PROBE_SLACK_CUT and _cuts_differ(probe["exact"])
+    return probe["violation"] < _PROBE_SLACK_CUT and _unloads(probe)
+
+
+def _unloads(cand: dict) -> bool:
+    """Whether a candidate's exact run unloads where its NLP's windows had no cut."""
+    scens = cand["nlp"].scens if cand.get("nlp") is not None else []
+    return not any(sc.cut for sc in scens) and _cuts_differ(cand["exact"], scens)
 
 
 def _axis_problems(problem: Sizing) -> list[Sizing]:
@@ -1157,10 +1178,9 @@ def _from_start(
         short = _horizon_short(scens, exact)
         if stats["return_status"] not in _CONVERGED and not short:
             break  # neither a new timing nor a back-off helps a problem IPOPT cannot solve
-        changed = _exchange(problem, scens, exact, extra) or _states_moved(
-            problem, scens, exact, s
-        )
-        if not (cut or cand["verified"]) and _cuts_differ(exact):
+        changed = _exchange(problem, scens, exact, extra)
+        changed = changed or _states_moved(problem, scens, exact, s, values)
+        if not (cut or cand["verified"]) and _cuts_differ(exact, scens):
             cut = changed = True  # the memoryless law misread an unloading: cut there
         if not (short or changed):
             # With every worst timing seen and the horizon long enough, a disagreement of
@@ -1186,14 +1206,16 @@ _STEP = 1e-3  # scaled finite-difference step for the start states' sensitivitie
 
 
 def _linearised(problem: Sizing, free: list[_Free], s: np.ndarray, scens: list[_Scen]):
-    """Give every later deceleration's scenario the sensitivity of its start state to the
-    design, by forward differences of exact runs at ``s``.
+    """Give every scenario that starts from a state (a later deceleration, or a window cut
+    at an unloading) the sensitivity of that state to the design, by forward differences
+    of exact runs at ``s`` stopped at the scenario's start.
 
     The state the occupant and seat are in when a second deceleration begins (distortion,
     velocity, permanent set) depends on the design through the whole first deceleration
-    and the rebound after it.  The NLP takes it to first order about ``s`` — like a
-    Newton step of the fixed point "the state the design leads to" — and keeps the design
-    within :data:`_TRUST` of ``s``, where the linearisation holds; the rounds of
+    and the rebound after it (at a cut, through the loading before it).  The NLP takes it
+    to first order about ``s`` — like a Newton step of the fixed point "the state the
+    design leads to" — and keeps the design within :data:`_TRUST` of ``s``, where the
+    linearisation holds; the rounds of
     :func:`_from_start` move ``s`` until the state stops moving.
     """
     later = [k for k, sc in enumerate(scens) if sc.x0 is not None]
@@ -1219,8 +1241,9 @@ def _linearised(problem: Sizing, free: list[_Free], s: np.ndarray, scens: list[_
 
 
 def _state_at(problem: Sizing, values: dict, case: LoadCase, start, t0: float) -> tuple:
-    """(x, v, x_max) of the exact run of a design on a load case at time t0, exactly (the
-    run stops there)."""
+    """(x, v, x_max) of the exact run of a design on a load case at time t0: the run stops
+    there, so the state is the integrator's own, not an interpolation (a run that breaks
+    first ends earlier, and its last state is returned)."""
     tr = _run(problem, values, case, start, t_end=t0)
     return float(tr.x[-1]), float(tr.v[-1]), float(tr.x_max[-1])
 
@@ -1249,37 +1272,40 @@ def _horizon_short(scens: list[_Scen], exact: list[_Exact]) -> bool:
     """Whether a window's exact largest stroke comes after (or near) the end of its
     transcription, which ends before the window does."""
     for sc in scens:
-        w = _window_of(sc, exact)
+        w = _window_of(sc, exact, _CUT_MOVE)  # a cut moves with the design
         if w is not None and sc.t_end < w.t_next and w.t_top > sc.t0 + 0.9 * (sc.t_end - sc.t0):
             return True
     return False
 
 
-def _window_of(sc: _Scen, exact: list[_Exact]) -> _Window | None:
-    """The exact run's window that starts where the scenario does (None: none does, the
-    run's windows were cut elsewhere)."""
-    windows = _windows_of(sc, exact)
-    return next((w for w in windows if abs(w.t0 - sc.t0) < 1e-9), None)
+def _window_of(sc: _Scen, exact: list[_Exact], tol: float = 1e-9) -> _Window | None:
+    """The exact run's window that starts within ``tol`` of where the scenario does (None:
+    none does, the run's windows were cut elsewhere)."""
+    windows = [w for w in _windows_of(sc, exact) if abs(w.t0 - sc.t0) < tol]
+    return min(windows, key=lambda w: abs(w.t0 - sc.t0), default=None)
 
 
 def _windows_of(sc: _Scen, exact: list[_Exact]) -> list[_Window]:
     """The exact run's windows at the scenario's secondary timing."""
     e = exact[sc.case]
-    for k, windows in (e.cut_windows if sc.cut else e.windows).items():
+    for k, windows in (e.cut_windows if sc.cut and e.cut_windows else e.windows).items():
         if _same_start(k, sc.start):
             return windows
     return []
 
 
-def _states_moved(problem: Sizing, scens: list[_Scen], exact: list[_Exact], s) -> bool:
+def _states_moved(
+    problem: Sizing, scens: list[_Scen], exact: list[_Exact], s: np.ndarray, values: dict
+) -> bool:
     """Whether the scenarios no longer match the exact run of design ``s``: its windows
     were cut differently (an unloading cut appeared, vanished or moved by more than
     :data:`_CUT_MOVE`), or the state a later window starts from, as the NLP predicted it
     (see :func:`_linearised`), misses the exact run's by more than 0.2 mm or 2 cm/s: the
-    fixed point is not reached yet."""
-    values = _values(problem, _free_variables(problem), s)
+    fixed point is not reached yet.  ``values`` are the design's, as :func:`_values`."""
     for sc in scens:
         windows = _windows_of(sc, exact)
+        if not windows:
+            continue  # a timing the exact sweep did not run: nothing to compare with
         mine = [o for o in scens if o.case == sc.case and _same_start(o.start, sc.start)]
         if len(windows) != len(mine):
             return True

@@ -14,7 +14,6 @@ import math
 import os
 import stat
 import threading
-import time
 from pathlib import Path
 
 import pytest
@@ -84,8 +83,8 @@ def test_processes_run_elsewhere(tmp_path):
     """With workers=2, once the workers are up, the points run in processes other than
     this one."""
     with Executor(workers=2) as ex:
-        while ex.starting:
-            time.sleep(0.01)
+        ex._starter.join(timeout=120)
+        assert not ex.starting
         sweep(_marked_root, [(str(tmp_path), x) for x in (1, 4, 9)], executor=ex)
     pids = {int(p.name.split("_")[2]) for p in tmp_path.glob("ran_*")}
     assert pids and os.getpid() not in pids

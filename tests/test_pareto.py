@@ -159,16 +159,19 @@ def test_a_point_worse_than_one_below_is_repaired_once():
 
 
 def test_a_point_is_not_repaired_from_the_start_it_had():
-    """A solve is deterministic: a point started from its lower neighbour and still worse
-    would only repeat its answer from there, so it is not solved again."""
+    """A solve is deterministic: a point started from its lower neighbour's design and
+    still worse would only repeat its answer from there, so it is not solved again; but
+    once a repair has replaced the neighbour's design, it is."""
     spec = pareto.front_spec(_step_problem(), "stroke", "peak_g", 3, 0.1, 0.3)
-    points = {
-        0: {"x": 0.1, "y": 20.0, "status": "optimal"},
-        1: {"x": 0.2, "y": 15.0, "status": "optimal", "warm_start_from": 0},
-        2: {"x": 0.3, "y": 15.5, "status": "optimal", "warm_start_from": 1},
-    }
+    a, b = {"vertical": {"crush_force": 2.0e4}}, {"vertical": {"crush_force": 1.5e4}}
+
+    def pt(x, y, start=None, design=None):
+        rec = {"design": design}
+        return {"x": x, "y": y, "status": "optimal", "start_design": start, "record": rec}
+
+    points = {0: pt(0.1, 20.0, design=a), 1: pt(0.2, 15.0, a, b), 2: pt(0.3, 15.5, b, b)}
     assert pareto._repairs(spec, points, set()) == []
-    points[2]["warm_start_from"] = 0
+    points[1]["record"]["design"] = {"vertical": {"crush_force": 1.4e4}}  # a kept repair
     assert pareto._repairs(spec, points, set()) == [(2, 1)]
 
 
