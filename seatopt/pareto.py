@@ -71,6 +71,7 @@ import json
 import math
 import time
 import tomllib
+from concurrent.futures import BrokenExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -385,7 +386,10 @@ class Front:
     title, source : str
         The problem's.
     interrupted : bool
-        Ctrl-C stopped the sweep; the points done are kept.
+        Ctrl-C, or a worker process that died, stopped the sweep; the points done are
+        kept.
+    stopped : str
+        Why, when a worker process died (empty otherwise).
     wall_s : float
         Wall-clock time of the sweep (s).
     workers : str
@@ -400,6 +404,7 @@ class Front:
     title: str = ""
     source: str = ""
     interrupted: bool = False
+    stopped: str = ""
     wall_s: float = 0.0
     workers: str = ""
     resumed: int = 0
@@ -419,6 +424,7 @@ class Front:
                 "spec": spec,
                 "complete": not self.interrupted and len(self.points) == len(self.spec.limits),
                 "interrupted": self.interrupted,
+                "stopped": self.stopped,
                 "wall_s": self.wall_s,
                 "workers": self.workers,
                 "resumed": self.resumed,
@@ -653,6 +659,11 @@ def pareto(
     except KeyboardInterrupt:
         front.interrupted = True
         ex.cancel(list(run.running))
+    except BrokenExecutor as exc:
+        # A worker process died (killed, out of memory) and took the pool with it: stop as
+        # for Ctrl-C, keeping every point done; a resume solves the rest.
+        front.interrupted = True
+        front.stopped = f"a worker process died ({type(exc).__name__}: {exc})"
     finally:
         if own:
             ex.close()
@@ -1178,7 +1189,8 @@ def _cmd_pareto(args: argparse.Namespace) -> int:
     _print_front(front)
     print("\nwrote " + ", ".join(str(p) for p in paths))
     if front.interrupted:
-        print("interrupted: the points done are kept; rerun with --resume to finish")
+        why = front.stopped or "interrupted"
+        print(f"{why}: the points done are kept; rerun with --resume to finish")
         return 130
     return 0 if front.counts().get("front", 0) >= 2 else 1
 

@@ -11,6 +11,7 @@ import argparse
 import io
 import json
 import math
+import multiprocessing
 import os
 import stat
 import threading
@@ -88,6 +89,29 @@ def test_processes_run_elsewhere(tmp_path):
         sweep(_marked_root, [(str(tmp_path), x) for x in (1, 4, 9)], executor=ex)
     pids = {int(p.name.split("_")[2]) for p in tmp_path.glob("ran_*")}
     assert pids and os.getpid() not in pids
+
+
+def _dies_on_nine(x: int) -> dict:
+    """A point whose worker process dies on 9 (as if killed or out of memory)."""
+    if x == 9 and multiprocessing.parent_process() is not None:
+        os._exit(3)
+    return _root(x)
+
+
+def test_a_worker_that_dies_fails_the_pending_points_and_resume_computes_them(tmp_path):
+    """A dead worker breaks the pool: the sweep returns instead of raising, the points it
+    could not finish are failed with the pool's error (never silently dropped), those done
+    are checkpointed, and ``resume`` in this process computes exactly the failed ones."""
+    ck = tmp_path / "points.jsonl"
+    items = [1, 4, 9, 16, 25, 36]
+    with Executor(workers=2) as ex:
+        ex._starter.join(timeout=120)  # every point goes to a worker
+        res = sweep(_dies_on_nine, items, executor=ex, checkpoint=ck)
+    assert "2" in res.failed and "BrokenProcessPool" in res.failed["2"]
+    assert set(res.done) | set(res.failed) == {str(i) for i in range(len(items))}
+    again = sweep(_dies_on_nine, items, checkpoint=ck, resume=True)
+    assert again.resumed == len(res.done) and not again.failed
+    assert [again.done[str(i)]["root"] for i in range(len(items))] == [1, 2, 3, 4, 5, 6]
 
 
 _RELEASE = threading.Event()

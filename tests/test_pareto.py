@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import json
 import math
+import multiprocessing
+import os
 
 import numpy as np
 import pytest
@@ -225,6 +227,33 @@ def test_ctrl_c_keeps_points_done_and_resume_finishes(tmp_path, monkeypatch):
     assert not second.interrupted and second.resumed == 1
     assert len(calls) == 4  # the error point again, and the three never started
     assert [p["mark"] for p in second.points] == ["front"] * 5
+
+
+def _dying_point(sizing, starts, sweep, start=None):
+    """A point whose worker process dies (as if killed or out of memory); in the main
+    process (a resume without workers) a fake record."""
+    if multiprocessing.parent_process() is not None:
+        os._exit(3)
+    return _fake_record(sizing)
+
+
+def test_a_worker_that_dies_stops_the_front_and_resume_finishes(tmp_path, monkeypatch):
+    """A worker process dies during the first point: the pool is broken, the front stops
+    as after Ctrl-C (``interrupted``, with the reason), the dead point is kept as an error
+    and checkpointed, and a resume solves every point."""
+    monkeypatch.setattr(pareto, "solve_point", _dying_point)
+    sizing = _step_problem()
+    spec = pareto.front_spec(sizing, "stroke", "peak_g", 3, 0.12, 0.36)
+    ck = Checkpoint(tmp_path / "front.jsonl")
+    with Executor(workers=2) as ex:
+        ex._starter.join(timeout=120)  # every point goes to a worker
+        first = pareto.pareto(sizing, spec, executor=ex, checkpoint=ck)
+    assert first.interrupted and "worker process died" in first.stopped
+    assert first.points and all(p["mark"] == "error" for p in first.points)
+    assert first.to_json()["stopped"] == first.stopped
+    second = pareto.pareto(sizing, spec, checkpoint=ck, resume=True)
+    assert not second.interrupted and second.resumed == 0
+    assert [p["mark"] for p in second.points] == ["front"] * 3
 
 
 def test_front_spec_rules():
