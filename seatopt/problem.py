@@ -382,6 +382,7 @@ class OptionsSpec(_Strict):
     intervals: int = Field(default=60, ge=10, le=2000)
     starts: int = Field(default=3, ge=1, le=50)
     sweep: int = Field(default=21, ge=3, le=400)
+    polish: bool = False
 
 
 class SizingProblem(_Strict):
@@ -562,4 +563,5 @@ def build_sizing(problem: SizingProblem):
         objective=problem.objective.minimize,
         mass_model=MassModel(mm.base, mm.per_strength, mm.specific_energy, mm.per_stiffness),
         method=method,
+        polish=opts.polish,
     )

@@ -200,6 +200,7 @@ class Sizing:
     mass_model: MassModel = field(default_factory=MassModel)
     method: object = field(default_factory=lambda: Collocation(intervals=60))
     g: float = G0
+    polish: bool = False  # one more round with the mesh's knots at the answer's kinks
 
     def axis(self, name: str) -> Axis:
         for a in self.axes:
@@ -466,6 +467,7 @@ class _NLP:
         box: tuple | None = None,
     ):
         self.problem, self.free, self.scens = problem, free, scens
+        self.args = (backoff, options, box)  # to rebuild it on another mesh (polish)
         n = len(free)
         s_sx, eps_sx = ca.SX.sym("s", n), ca.SX.sym("eps")
         s, eps = ca.MX.sym("s", n), ca.MX.sym("eps")
@@ -1146,26 +1148,8 @@ def _from_start(
             box = None if trust is None else (s_trust - trust, s_trust + trust)
             nlp = _NLP(replace(problem, method=method), free, scens, backoff, options, box)
             w, stats = nlp.solve(nlp.guess(s0), fallback=fallback)
-        s = np.clip(w[: len(free)], 0.0, 1.0)
-        values = _values(problem, free, s)
-        exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
-        nlp_cases = nlp.figures(w)
-        nlp_stroke = max(v[0] for v in nlp_cases.values())
-        nlp_peak = max(v[1] for v in nlp_cases.values())
-        cand = dict(
-            s=s,
-            values=values,
-            exact=exact,
-            stats=stats,
-            nlp=nlp,
-            w=w,
-            nlp_stroke=nlp_stroke,
-            nlp_peak=nlp_peak,
-            nlp_cases=nlp_cases,
-            objective=_objective_value(problem, values, exact),
-            violation=_violation(problem, exact),
-        )
-        cand["verified"] = _agrees(problem, cand)
+        cand = _candidate(problem, free, nlp, w, stats, sweep)
+        s, values, exact = cand["s"], cand["values"], cand["exact"]
         if verbose:
             print(
                 f"  round: objective {cand['objective']:.5g}, violation "
@@ -1198,7 +1182,64 @@ def _from_start(
             break
         scens = _linearised(problem, free, s, _scenarios(problem, exact, extra, cut))
         s0, nlp, w = s, None, None
+    for _ in range(2 if problem.polish and best is not None and best["verified"] else 0):
+        best = _polished(problem, free, best, sweep, verbose)
     return best
+
+
+def _candidate(problem: Sizing, free: list[_Free], nlp, w, stats: dict, sweep: int) -> dict:
+    """An NLP solution with its exact runs, figures, objective, violation and verdict."""
+    s = np.clip(w[: len(free)], 0.0, 1.0)
+    values = _values(problem, free, s)
+    exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
+    nlp_cases = nlp.figures(w)
+    cand = dict(
+        s=s,
+        values=values,
+        exact=exact,
+        stats=stats,
+        nlp=nlp,
+        w=w,
+        nlp_stroke=max(v[0] for v in nlp_cases.values()),
+        nlp_peak=max(v[1] for v in nlp_cases.values()),
+        nlp_cases=nlp_cases,
+        objective=_objective_value(problem, values, exact),
+        violation=_violation(problem, exact),
+    )
+    cand["verified"] = _agrees(problem, cand)
+    return cand
+
+
+def _polished(problem: Sizing, free: list[_Free], best: dict, sweep: int, verbose: bool):
+    """One more solve of ``best``'s NLP with the mesh's knots at the kinks of ``best``'s own
+    exact runs, not those of the round's start design: the NLP's optimum then converges
+    to the exact one at the collocation's order (otherwise it stalls at the knots'
+    offset, about 2e-5 relative on the known-optimum test), with a limit the exact run
+    exceeds backed off as in :func:`_from_start`.  Kept if verified and no worse.  Costs
+    one to three warm NLP solves (``Sizing.polish``, off by default)."""
+    old = best["nlp"]
+    scens = [
+        replace(sc, knots=best["exact"][sc.case].kinks.get(sc.start, sc.knots)) for sc in old.scens
+    ]
+    scens = _linearised(problem, free, best["s"], scens)
+    backoff, options, box = old.args
+    backoff = dict(backoff)
+    nlp = _NLP(old.problem, free, scens, backoff, options, box)
+    w = nlp.guess(best["s"])
+    for _ in range(3):  # the exact run may exceed a limit by the finer error: back off
+        w, stats = nlp.solve(w, fallback=False)
+        cand = _candidate(problem, free, nlp, w, stats, sweep)
+        if cand["verified"] or not _back_off(problem, cand["exact"], backoff):
+            break
+        nlp.set_backoff(backoff)
+    if verbose:
+        print(
+            f"  polish: objective {cand['objective']:.9g} (was {best['objective']:.9g}), "
+            f"verified {cand['verified']}, violation {cand['violation']:.2e}, NLP stroke "
+            f"{cand['nlp_stroke']:.6f} exact {max(e.stroke for e in cand['exact']):.6f}"
+        )
+    keep = cand["verified"] and cand["objective"] <= best["objective"] * (1 + 1e-9)
+    return cand if keep else best
 
 
 _TRUST = 0.15  # scaled half-width of the design box around a linearisation point

@@ -14,6 +14,7 @@ and to a least-mass problem solved by its KKT conditions.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -232,12 +233,6 @@ def _exact_least_strength(stroke: float) -> float:
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    reason="solver: the NLP's optimum stalls about 2e-5 above the exact one (errors 4.6e-5, "
-    "4.3e-5, 2.2e-5 at N = 16, 32, 64): the mesh knots are the kinks of the round's start "
-    "design, not of the final design",
-)
 def test_transcription_optimum_converges_to_exact_optimum():
     """The NLP's own optimum converges to the exact-simulation optimum as the mesh refines.
 
@@ -248,22 +243,27 @@ def test_transcription_optimum_converges_to_exact_optimum():
     reached* (result.nlp's max stroke x_N; this removes any back-off the solver applied):
     P*(x_N), the least strength whose exact stroke is x_N, by bisection of exact runs.
 
-    Expected order.  The solver puts a mesh node at every kink of the exact run of the
-    design (yield; the largest distortion, where the seat starts unloading), so every
-    interval holds a smooth piece of the motion and the largest distortion is read at a
-    node.  Radau IIA with 3 points converges at order 2s − 1 = 5 at the nodes (measured for a
-    fixed design in test_transcribe.py); the optimum inherits the nodal order, down to the
-    floor that the NLP's final kink smoothing sets.  Measured for this problem's optimal
-    design (Newton on the defects, knots at its exact kinks): the stroke's relative error is
-    8.0e-5, 1.1e-5, 1.9e-6 at N = 16, 32, 64 with the solver's final smoothing ε = 1e-4 of
-    x_d (mean order 2.7, the last step near a 1.5e-6 floor), and 8.2e-5, 1.5e-5, 1e-7 with
-    ε = 1e-5 (order 4.9).  Demanded: a mean observed order of at least 2.5 from N = 16 to
-    64 and a relative error below 1e-5 at N = 64.  A floor from a wider smoothing, or knots
-    away from the final design's kinks, shows as an order near 0.
+    Expected order.  With ``Sizing.polish`` the solver puts a mesh node at every kink of
+    the exact run of its answer (yield; the largest distortion, where the seat starts
+    unloading), so every interval holds a smooth piece of the motion and the largest
+    distortion is read at a node.  (Without it the knots are the kinks of the round's
+    start design, and the error stalls near 2e-5: 4.6e-5, 4.3e-5, 2.2e-5 at N = 16, 32,
+    64, measured.)  Radau IIA with 3 points converges at order 2s − 1 = 5 at the nodes
+    (measured for a fixed design in test_transcribe.py); the optimum inherits the nodal
+    order, down to the floor that the NLP's final kink smoothing sets.  Measured for this
+    problem's optimal design (Newton on the defects, knots at its exact kinks): the
+    stroke's relative error is 8.0e-5, 1.1e-5, 1.9e-6 at N = 16, 32, 64 with the solver's
+    final smoothing ε = 1e-4 of x_d (mean order 2.7, the last step near a 1.5e-6 floor),
+    and 8.2e-5, 1.5e-5, 1e-7 with ε = 1e-5 (order 4.9).  Measured through the solver with
+    ``polish``: 4.2e-5, 5.5e-6, 1.2e-6 (mean order 2.56).  Demanded: a mean observed order
+    of at least 2.5 from N = 16 to 64 and a relative error below 1e-5 at N = 64.  A floor
+    from a wider smoothing, or knots away from the final design's kinks, shows as an order
+    near 0.
     """
     errors = []
     for n in (16, 32, 64):
-        result = solve(_plateau_seat_problem(HS, S_HS, FN_HS, method=Collocation(intervals=n)))
+        problem = _plateau_seat_problem(HS, S_HS, FN_HS, method=Collocation(intervals=n))
+        result = solve(replace(problem, polish=True))
         assert result.status == "optimal"
         exact = _exact_least_strength(result.nlp["max_stroke_m"])
         errors.append(abs(result.nlp["objective"] - exact) / exact)

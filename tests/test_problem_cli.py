@@ -138,6 +138,18 @@ def test_sizing_file_builds_the_problem(tmp_path):
     assert axis.stroke_limit == pytest.approx(8 * 0.0254, rel=1e-12)
     assert axis.peak_limit == pytest.approx(20 * G, rel=1e-12)
     assert sizing.load_cases[0].weight is False
+    assert sizing.polish is False
+    path = _write(tmp_path, SIZING.format(lo="5 g") + "[options]\npolish = true\n")
+    assert build_sizing(load_sizing(path)).polish is True
+
+
+def test_polish_must_be_a_boolean(tmp_path):
+    from seatopt.problem import load_sizing
+
+    path = _write(tmp_path, SIZING.format(lo="5 g") + "[options]\npolish = 3\n")
+    with pytest.raises(ProblemError) as info:
+        load_sizing(path)
+    assert "options.polish" in str(info.value) and str(path) in str(info.value)
 
 
 @pytest.mark.parametrize(
