@@ -284,40 +284,50 @@ class _Exact:
 @dataclass(frozen=True)
 class _Window:
     """One deceleration of a load case's pulse as the exact run met it, or a piece of one
-    between unloadings (see :func:`_windows`): from t0 (with the state there, except for
-    the run's first window) to t_next, the next window's start."""
+    (see :func:`_windows`): from t0 to t_next, the next window's start, which continues
+    from this one's end state."""
 
     t0: float
     t_next: float
     part_end: float
     t_top: float  # when the largest stroke in the window is reached
-    x0: float | None = None
-    v0: float | None = None
-    x_max: float | None = None
     at_unloading: bool = False  # it starts where the seat unloads (a cut)
+    later: bool = False  # it is a later deceleration's last window
+    at_top: bool = False  # it starts at its deceleration's largest stroke (a moving cut)
 
     def t_end(self) -> float:
-        """The transcription's horizon: a quarter past the pulse or the largest stroke."""
+        """The transcription's horizon: the next window's start (whose state it hands
+        on), else a quarter past the pulse or the largest stroke; a later deceleration
+        gets twice its reach, since when the occupant meets it again after the rebound
+        moves with the design."""
+        if math.isfinite(self.t_next):
+            return self.t_next
         reach = max(self.part_end, self.t_top) - self.t0
-        return min(self.t_next, self.t0 + 1.25 * reach + 0.02)
+        return self.t0 + (2.0 if self.later else 1.25) * reach + 0.02
 
 
 def _windows(pulse: pulses.Pulse, tr, split: bool = False) -> list[_Window]:
     """The exact run's windows: one per pulse of a :class:`~seatopt.pulses.Sequence` (one
-    for a single deceleration), later ones with the state the run reached.
+    for a single deceleration), each but the last cut again at its largest stroke.
+
+    The NLP chains the windows: each starts from the previous one's end state, with the
+    largest distortion so far fixed (the distortion at its start if it starts at an
+    unloading, else the previous window's).  The NLP's memoryless force law is exact
+    while the seat loads; after an unloading it would retrace the plateau instead of the
+    elastic line.  From a cut on, the fixed memory of a later window is exact until the
+    seat unloads again beyond it — so a deceleration that a later one follows is cut
+    where its largest stroke is reached (the seat unloads there and, by the definition of
+    that stroke, stays below it until the next deceleration starts).
 
     With ``split``, a window is also cut where the seat unloads before its largest
-    stroke (it reloads later).  The NLP's memoryless force law is exact while the seat
-    loads; after an unloading it would retrace the plateau instead of the elastic line.
-    From the cut on, the fixed memory of a later window (the largest distortion so far)
-    is exact until the seat unloads again.  Measured on Table I transport 50 ft/s: the
-    least-peak seat (19.5 Hz) yields, unloads at 0.2 mm past its elastic limit and
-    reloads 15 ms later; one memoryless window misread its stroke by about 0.8 mm.  The
-    cuts cost NLP size and IPOPT iterations, so the solver uses them only once an uncut
-    round fails to verify or for a probe whose run unloads (see :func:`_from_start`); not
-    with a spine model, whose states a cut would restart.  Cuts closer than
-    :data:`_CUT_GAP` to the window's start, to each other or to the largest stroke are
-    dropped: they would only make windows too short to mesh.
+    stroke (it reloads later).  Measured on Table I transport 50 ft/s: the least-peak
+    seat (19.5 Hz) yields, unloads at 0.2 mm past its elastic limit and reloads 15 ms
+    later; one memoryless window misread its stroke by about 0.8 mm.  The cuts cost NLP
+    size and IPOPT iterations, so the solver uses them only once an uncut round fails to
+    verify or for a probe whose run unloads (see :func:`_from_start`); not with a spine
+    model, whose states a cut would restart.  Cuts closer than :data:`_CUT_GAP` to the
+    window's start, to each other or to the largest stroke are dropped: they would only
+    make windows too short to mesh.
     """
     parts = pulse.pulses if isinstance(pulse, pulses.Sequence) else (pulse,)
     starts = [0.0] + [p.start for p in parts[1:]]
@@ -330,25 +340,19 @@ def _windows(pulse: pulses.Pulse, tr, split: bool = False) -> list[_Window]:
         for e in tr.events if split else ():
             if e.kind == "unloading" and bounds[-1] + _CUT_GAP < e.t < t_top - _CUT_GAP:
                 bounds.append(e.t)
-        bounds = [*bounds[: _MAX_CUTS + 1], t_next]
+        bounds = bounds[: _MAX_CUTS + 1]
+        if math.isfinite(t_next) and bounds[-1] + _CUT_GAP < t_top < t_next - _CUT_GAP:
+            bounds.append(t_top)
+        bounds.append(t_next)
         for a, b in zip(bounds, bounds[1:], strict=False):
-            state = _state_of(tr, a) if (k > 0 or a > t0) else {}
-            top = t_top if b == t_next else b
-            out.append(_Window(a, b, part.end, top, **state, at_unloading=a > t0))
+            top = t_top if b in (t_next, t_top) else b
+            at_top = a == t_top and a > t0
+            out.append(_Window(a, b, part.end, top, a > t0, k > 0 and b == t_next, at_top))
     return out
 
 
 _MAX_CUTS = 3  # unloadings before the largest stroke that start a window of their own
 _CUT_GAP = 1e-3  # s; the shortest window a cut may make
-
-
-def _state_of(tr, t: float) -> dict:
-    """(x0, v0, x_max) of a run at one of its sample times (a pulse start or an event)."""
-    return dict(
-        x0=float(np.interp(t, tr.t, tr.x)),
-        v0=float(np.interp(t, tr.t, tr.v)),
-        x_max=float(np.interp(t, tr.t, tr.x_max)),
-    )
 
 
 def _exact_case(problem: Sizing, values: dict, case: LoadCase, sweep: int) -> _Exact:
@@ -430,21 +434,67 @@ class _Scen:
     t_end: float
     knots: tuple[float, ...] = ()
     t0: float = 0.0
-    x0: float | None = None
-    v0: float | None = None
-    x_max: float | None = None
     cut: bool = False  # one of the run's windows cut at unloadings (see _windows)
-    at_unloading: bool = False  # it starts at such a cut
-    s_ref: np.ndarray | None = None  # the design the start state is linearised about
-    jac: np.ndarray | None = None  # d(x0, v0, x_max)/ds there (3 × n)
+    at_unloading: bool = False  # it starts at a cut where the seat unloads
+    chained: bool = False  # it starts from the previous scenario's end state
+    sequence: bool = False  # a window of a sequence of decelerations (see _case_scens)
+    at_top: bool = False  # it starts at a deceleration's largest stroke (see _cut_times)
 
-    def start_state(self, s):
-        """(x0, v0, x_max) at design s (floats or SX): first order about ``s_ref``."""
-        if self.jac is None:
-            return self.x0, self.v0, self.x_max
-        ds = s - ca.DM(self.s_ref) if is_symbolic(s) else np.asarray(s) - self.s_ref
-        row = [ca.mtimes(ca.DM(self.jac[i]).T, ds) for i in range(3)]
-        return self.x0 + row[0], self.v0 + row[1], self.x_max + row[2]
+
+def _method(problem: Sizing, sc: _Scen):
+    """The scenario's transcription: a later deceleration's first window, which holds
+    the free flight after the rebound and the impact that ends it, twice the intervals
+    (at 60, IPOPT failed in 600 iterations from the three-axis seat's best start; at 120
+    it converged in 37)."""
+    if sc.sequence and sc.chained and not sc.at_unloading:
+        return replace(problem.method, intervals=2 * problem.method.intervals)
+    return problem.method
+
+
+_CUT_UNIT = 1e-2  # s; the scale of a moving cut's time in the NLP
+_CUT_RANGE = 3e-2  # s; how far a cut may move from where the start design's run has it
+
+
+def _cut_times(scens: list[_Scen]) -> dict[int, tuple[float, float, float]]:
+    """The windows that start at a deceleration's largest stroke (see :func:`_windows`),
+    by index: (the start design's cut time, the earliest and the latest the NLP may move
+    it to).  The NLP puts each such cut where the previous window's velocity vanishes, so
+    the memory the next window fixes is the distortion's true maximum at the solution's
+    design: a cut left where the start design turns misplaces the top as the design
+    moves, and a memoryless window run past its top retraces the plateau (measured on the
+    three-axis seat: a cut 10 ms late sent the NLP's rebound 22 cm beyond the exact one
+    by the second deceleration).  A cut stays within :data:`_CUT_RANGE` and the middle of
+    its windows.  Cuts at an unloading before the largest stroke stay fixed: such a turn
+    can vanish as the design moves (transport 50 ft/s's seat unloads 0.2 mm past its
+    elastic limit), and with it the vanishing velocity (IPOPT then ran out of
+    iterations); a fixed cut a little early is still exact (see :data:`_CUT_MOVE`)."""
+    out = {}
+    for k, sc in enumerate(scens):
+        if sc.chained and sc.at_top:
+            prev = scens[k - 1]
+            lo = max(sc.t0 - _CUT_RANGE, 0.5 * (prev.t0 + sc.t0))
+            hi = min(sc.t0 + _CUT_RANGE, 0.5 * (sc.t0 + sc.t_end))
+            out[k] = (sc.t0, lo, hi)
+    return out
+
+
+def _chained(scen: Scenario, theta: tuple, z_prev: ca.MX, x_max, sc: _Scen):
+    """A window that continues from the previous one's end state ``z_prev`` (MX, scaled;
+    the windows of a run share their scales): the state and the fixed largest distortion
+    enter the window's interval function as extra symbols, the distortion at its start
+    if it starts at an unloading, else the previous window's (see :func:`_windows`).
+
+    Chaining makes the later windows' start states exact functions of the design inside
+    the NLP.  A first-order model of them from exact runs missed by 5 mm for a scaled
+    strength step of 0.01 on the three-axis seat's second deceleration (0.5 s of rebound
+    and free flight amplify the sensitivity), so its rounds never settled.
+    """
+    z_sym, m_sym = ca.SX.sym("z0", z_prev.numel()), ca.SX.sym("x_max")
+    if sc.at_unloading or x_max is None:
+        x_max = z_prev[0] * scen.x_scale
+    scen = replace(scen, z0=z_sym, x_max=m_sym)
+    args = (ca.vertcat(theta[0], m_sym, z_sym), ca.vertcat(theta[1], x_max, z_prev))
+    return scen, args, x_max
 
 
 class _NLP:
@@ -477,9 +527,6 @@ class _NLP:
         lo, hi = np.zeros(n), np.ones(n)
         if box is not None:
             lo, hi = np.maximum(lo, box[0]), np.minimum(hi, box[1])
-        for sc in scens:
-            if sc.s_ref is not None:
-                lo, hi = np.maximum(lo, sc.s_ref - _TRUST), np.minimum(hi, sc.s_ref + _TRUST)
         w, lbw, ubw = [s], [lo], [hi]
         peak_scale = 10.0 * problem.g
         if problem.objective == "peak_g":
@@ -487,15 +534,27 @@ class _NLP:
             w.append(p_var)
             lbw.append([0.0])
             ubw.append([1e3])
-        g, lbg, ubg = [], [], []
         self.groups: list[tuple[tuple[str, str], int, int]] = []
         self.trajs = []
-        for sc in scens:
+        cuts = _cut_times(scens)
+        for t_ref, lo_t, hi_t in cuts.values():
+            w.append(ca.MX.sym("u"))  # the cut's time, in units of _CUT_UNIT from t_ref
+            lbw.append([(lo_t - t_ref) / _CUT_UNIT])
+            ubw.append([(hi_t - t_ref) / _CUT_UNIT])
+        u_vars = w[len(w) - len(cuts) :]
+        self.t0 = [
+            t_ref + _CUT_UNIT * u for (t_ref, _, _), u in zip(cuts.values(), u_vars, strict=True)
+        ]
+        starts = dict(zip(cuts, self.t0, strict=True))
+        self._cut_keys = set(cuts)
+        self.n_cuts = len(cuts)
+        x_max = None  # the largest distortion so far, fixed in a chained window (MX)
+        g, lbg, ubg = [], [], []
+        for k, sc in enumerate(scens):
             case = problem.load_cases[sc.case]
             axis = problem.axis(case.axis)
             seat = axis.seat(values[axis.name], problem.mass, eps_sx)
             pulse = _scenario_pulse(case, sc.start)
-            x0, v0, x_max = sc.start_state(s_sx)
             scen = Scenario(
                 pulse,
                 problem.mass,
@@ -504,14 +563,22 @@ class _NLP:
                 axis.stroke_limit,
                 max(pulse.delta_v, abs(case.v0), 1.0),
                 problem.g,
-                v0=case.v0 if v0 is None else v0,
+                v0=case.v0,
                 knots=sc.knots,
                 t0=sc.t0,
-                x0=x0,
-                x_max=x_max,
                 dri=axis.dri_limit is not None,
             )
-            tr = transcribe(seat, scen, problem.method, theta)
+            args = theta
+            if sc.chained:
+                if k in starts:  # the previous window ends at the top its start is
+                    self._add(g, lbg, ubg, self.trajs[-1].z_end[1], 0.0, 0.0, None)
+                scen, args, x_max = _chained(scen, theta, self.trajs[-1].z_end, x_max, sc)
+            else:
+                x_max = None
+            span = None
+            if k in starts or k + 1 in starts:
+                span = (starts.get(k, sc.t0), starts.get(k + 1, sc.t_end))
+            tr = transcribe(seat, scen, _method(problem, sc), args, span)
             self.trajs.append(tr)
             w.append(tr.w)
             lbw.append(tr.lbw)
@@ -554,6 +621,7 @@ class _NLP:
             for y in (t.stroke, t.decel, ca.MX(0) if t.dri is None else t.dri)
         ]
         self._outputs = ca.Function("out", [self.w, eps], outputs)
+        self._starts = ca.Function("starts", [self.w], [ca.vertcat(0, *self.t0)])
         self.eps_final = _EPS[0]
 
     def set_backoff(self, backoff: dict) -> None:
@@ -587,8 +655,9 @@ class _NLP:
                 "print_time": 0,
                 "ipopt.tol": 1e-8,
                 "ipopt.max_iter": 600,
-                **(_WARM if kind == "warm" else {"ipopt.mu_strategy": "adaptive"}),
+                **(_WARM if kind != "cold" else {"ipopt.mu_strategy": "adaptive"}),
                 **self._options,
+                **({"ipopt.max_iter": _NARROW_ITER} if kind == "narrow" else {}),
             }
             self._solvers[kind] = ca.nlpsol("sizing", "ipopt", self._nlp, opts)
         return self._solvers[kind]
@@ -618,6 +687,7 @@ class _NLP:
             trajs.append(tr)
         if problem.objective == "peak_g":
             parts.append([peak / self.peak_scale])
+        parts.append(np.zeros(self.n_cuts))  # the cuts where the start design has them
         for tr, t in zip(trajs, self.trajs, strict=True):
             spine = spine_response(tr.t, tr.occupant) if t.dri is not None else None
             parts.append(t.guess(tr.t, tr.x, spine))
@@ -634,12 +704,13 @@ class _NLP:
         # Windows cut at unloadings (see _windows) start on a kink of the memory law, where
         # the narrow band costs IPOPT 50-90 iterations instead of 10-20.  Measured on
         # transport 50 and 130 ft/s: 2.2 s of 3.5 s of IPOPT, for 0.005 % of objective.
-        narrow = not any(sc.at_unloading for sc in self.scens)
+        narrow = not any(sc.at_unloading and not sc.sequence for sc in self.scens)
         if narrow and stats["return_status"] in _CONVERGED:
             # Narrower still: with the mesh's knots at the exact kinks, the softplus band
             # then lies inside one interval and the NLP's optimum converges to the exact
             # one instead of stopping ~1e-4 short of it (the 0.005 band's own error).
-            w_fine, fine = self._run("warm", w, _EPS[1])
+            kind = "narrow" if any(sc.sequence for sc in self.scens) else "warm"
+            w_fine, fine = self._run(kind, w, _EPS[1])
             if fine["return_status"] in _CONVERGED:
                 self.eps_final = _EPS[1]
                 return w_fine, fine
@@ -653,6 +724,14 @@ class _NLP:
         stats["lam_g"] = np.array(sol["lam_g"]).ravel()
         stats["f"] = float(sol["f"])
         return np.array(sol["x"]).ravel(), stats
+
+    def starts(self, w: np.ndarray) -> list[float]:
+        """Where the solution's windows start: the moving cuts where it put them."""
+        moved = np.array(self._starts(w)).ravel()[1:]
+        cut = iter(moved)
+        return [
+            float(next(cut)) if k in self._cut_keys else sc.t0 for k, sc in enumerate(self.scens)
+        ]
 
     def figures(self, w: np.ndarray) -> dict[int, tuple[float, float, float]]:
         """The NLP's own largest stroke (m), peak (m/s²) and DRI (0 if not modelled) of
@@ -668,6 +747,11 @@ class _NLP:
 
 _CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
 _EPS = (5e-3, 1e-4)  # kink smoothing of the NLP, as a fraction of the elastic distortion
+# A sequence's later deceleration meets the seat after the rebound and free flight, whose
+# re-contact moves across the mesh with the design: where it moved far from its knot, the
+# narrow band cost IPOPT its 600 iterations (measured on the three-axis seat), and where
+# it did not, 10-30.  The narrow stage of a sequence gets _NARROW_ITER.
+_NARROW_ITER = 60
 _WARM = {
     "ipopt.mu_strategy": "monotone",
     "ipopt.mu_init": 1e-4,
@@ -821,15 +905,17 @@ def _regula_falsi(fits, top, target: float, iterations: int = 8):
     return best
 
 
-def _case_scens(i: int, e: _Exact, start: float | None, cut: bool) -> list[_Scen]:
+def _case_scens(i: int, e: _Exact, start: float | None, cut: bool, sequence: bool) -> list[_Scen]:
     """The scenarios of load case i at one secondary timing: one per deceleration (per
-    piece of it between unloadings, with ``cut``)."""
+    piece of it between unloadings, with ``cut``), chained.
+
+    ``sequence``: the case's pulse is a sequence of decelerations."""
     kinks = e.kinks.get(start, ())
     cut = cut and bool(e.cut_windows)  # no cuts with a spine model
     windows = (e.cut_windows if cut else e.windows)[start]
     return [
-        _Scen(i, start, w.t_end(), kinks, w.t0, w.x0, w.v0, w.x_max, cut, w.at_unloading)
-        for w in windows
+        _Scen(i, start, w.t_end(), kinks, w.t0, cut, w.at_unloading, k > 0, sequence, w.at_top)
+        for k, w in enumerate(windows)
     ]
 
 
@@ -837,11 +923,13 @@ def _scenarios(problem: Sizing, exact: list[_Exact], extra=(), cut=False) -> lis
     out = []
     for i, (case, e) in enumerate(zip(problem.load_cases, exact, strict=True)):
         starts = {e.peak_start, e.stroke_start} if case.worst else {None}
+        sequence = isinstance(case.pulse, pulses.Sequence)
         for start in sorted(starts, key=lambda v: -1.0 if v is None else v):
-            out += _case_scens(i, e, start, cut)
+            out += _case_scens(i, e, start, cut, sequence)
     for i, start in extra:
         if not any(sc.case == i and _same_start(sc.start, start) for sc in out):
-            out += _case_scens(i, exact[i], start, cut)
+            sequence = isinstance(problem.load_cases[i].pulse, pulses.Sequence)
+            out += _case_scens(i, exact[i], start, cut, sequence)
     return out
 
 
@@ -931,7 +1019,7 @@ def solve(
             best = cold
     tried = [first[2]] + ([] if best is None else [best["s"]])
     probes = 0
-    for violation, _, s0, exact0 in screened:
+    for violation, objective0, s0, exact0 in screened:
         if probes >= starts - 1 or violation > 1e-9:
             break  # an infeasible coarse design is no start worth a probe
         if min(np.max(np.abs(s0 - t)) for t in tried) < _NEAR:
@@ -946,6 +1034,7 @@ def solve(
         # A probe that ends next to a design already solved found no new basin.
         known = min(np.max(np.abs(probe["s"] - t)) for t in tried) < _NEAR
         tried += [s0, probe["s"]]
+        again = None
         if best is None or (
             not known and _promising(probe) and probe["objective"] < best["objective"] * (1 - 1e-4)
         ):
@@ -954,6 +1043,13 @@ def solve(
             # 50 ft/s, whose best basin is a narrow one at 19.5 Hz).
             again = (problem, free, probe["s"], probe["exact"], sweep, max_rounds, verbose)
             cut = probe["violation"] >= _PROBE_SLACK and _unloads(probe)  # pursued for its cuts
+        elif not best["verified"] or objective0 < best["objective"] * (1 - 1e-4):
+            # The probe failed, but its start is an exact design (feasible: see above)
+            # better than the answer so far: the full mesh from there.  Measured on the
+            # three-axis seat's second deceleration, where the coarse mesh cannot follow
+            # the rebound: the start beat the first start's answer by 7 %.
+            again, cut = (problem, free, s0, exact0, sweep, max_rounds, verbose), False
+        if again is not None:
             cand = _from_start(*again, trust=_PROBE_TRUST, cut=cut)
             if cand is not None:
                 tried.append(cand["s"])
@@ -1130,7 +1226,7 @@ def _from_start(
     that fails to verify on a run that unloads, see :func:`_windows`)."""
     backoff: dict = {}
     extra: list = []
-    scens = _linearised(problem, free, s0, _scenarios(problem, exact0, cut=cut))
+    scens = _scenarios(problem, exact0, cut=cut)
     best = None
     method = problem.method
     s_trust = np.asarray(s0, dtype=float)
@@ -1149,7 +1245,7 @@ def _from_start(
             nlp = _NLP(replace(problem, method=method), free, scens, backoff, options, box)
             w, stats = nlp.solve(nlp.guess(s0), fallback=fallback)
         cand = _candidate(problem, free, nlp, w, stats, sweep)
-        s, values, exact = cand["s"], cand["values"], cand["exact"]
+        s, exact = cand["s"], cand["exact"]
         if verbose:
             print(
                 f"  round: objective {cand['objective']:.5g}, violation "
@@ -1163,7 +1259,7 @@ def _from_start(
         if stats["return_status"] not in _CONVERGED and not short:
             break  # neither a new timing nor a back-off helps a problem IPOPT cannot solve
         changed = _exchange(problem, scens, exact, extra)
-        changed = changed or _states_moved(problem, scens, exact, s, values)
+        changed = changed or _windows_moved(scens, exact, nlp.starts(w))
         if not (cut or cand["verified"]) and _cuts_differ(exact, scens):
             cut = changed = True  # the memoryless law misread an unloading: cut there
         if not (short or changed):
@@ -1180,7 +1276,7 @@ def _from_start(
                 continue  # keep nlp and w: only the limits move
         if not (changed or short):
             break
-        scens = _linearised(problem, free, s, _scenarios(problem, exact, extra, cut))
+        scens = _scenarios(problem, exact, extra, cut)
         s0, nlp, w = s, None, None
     for _ in range(2 if problem.polish and best is not None and best["verified"] else 0):
         best = _polished(problem, free, best, sweep, verbose)
@@ -1221,7 +1317,6 @@ def _polished(problem: Sizing, free: list[_Free], best: dict, sweep: int, verbos
     scens = [
         replace(sc, knots=best["exact"][sc.case].kinks.get(sc.start, sc.knots)) for sc in old.scens
     ]
-    scens = _linearised(problem, free, best["s"], scens)
     backoff, options, box = old.args
     backoff = dict(backoff)
     nlp = _NLP(old.problem, free, scens, backoff, options, box)
@@ -1242,59 +1337,10 @@ def _polished(problem: Sizing, free: list[_Free], best: dict, sweep: int, verbos
     return cand if keep else best
 
 
-_TRUST = 0.15  # scaled half-width of the design box around a linearisation point
-_STEP = 1e-3  # scaled finite-difference step for the start states' sensitivities
-
-
-def _linearised(problem: Sizing, free: list[_Free], s: np.ndarray, scens: list[_Scen]):
-    """Give every scenario that starts from a state (a later deceleration, or a window cut
-    at an unloading) the sensitivity of that state to the design, by forward differences
-    of exact runs at ``s`` stopped at the scenario's start.
-
-    The state the occupant and seat are in when a second deceleration begins (distortion,
-    velocity, permanent set) depends on the design through the whole first deceleration
-    and the rebound after it (at a cut, through the loading before it).  The NLP takes it
-    to first order about ``s`` — like a Newton step of the fixed point "the state the
-    design leads to" — and keeps the design within :data:`_TRUST` of ``s``, where the
-    linearisation holds; the rounds of
-    :func:`_from_start` move ``s`` until the state stops moving.
-    """
-    later = [k for k, sc in enumerate(scens) if sc.x0 is not None]
-    if not later:
-        return scens
-    columns: dict[int, list] = {k: [] for k in later}
-    for j in range(len(free)):
-        step = _STEP if s[j] + _STEP <= 1.0 else -_STEP
-        s_j = s.copy()
-        s_j[j] += step
-        values = _values(problem, free, s_j)
-        for k in later:
-            sc = scens[k]
-            case = problem.load_cases[sc.case]
-            x0, v0, x_max = _state_at(problem, values, case, sc.start, sc.t0)
-            columns[k].append(
-                [(x0 - sc.x0) / step, (v0 - sc.v0) / step, (x_max - sc.x_max) / step]
-            )
-    return [
-        replace(sc, s_ref=s.copy(), jac=np.array(columns[k]).T) if k in columns else sc
-        for k, sc in enumerate(scens)
-    ]
-
-
-def _state_at(problem: Sizing, values: dict, case: LoadCase, start, t0: float) -> tuple:
-    """(x, v, x_max) of the exact run of a design on a load case at time t0: the run stops
-    there, so the state is the integrator's own, not an interpolation (a run that breaks
-    first ends earlier, and its last state is returned)."""
-    tr = _run(problem, values, case, start, t_end=t0)
-    return float(tr.x[-1]), float(tr.v[-1]), float(tr.x_max[-1])
-
-
-def _run(
-    problem: Sizing, values: dict, case: LoadCase, start: float | None, fine=False, t_end=None
-):
+def _run(problem: Sizing, values: dict, case: LoadCase, start: float | None, fine=False):
     """The exact simulation of a design on a load case at one secondary timing; ``fine``
     adds a 0.2 ms output grid, for the spine model's input (the occupant deceleration is
-    smooth between events but not linear); ``t_end`` stops it early."""
+    smooth between events but not linear)."""
     axis = problem.axis(case.axis)
     seat = axis.seat(values[axis.name], problem.mass, 1e-4)
     return simulate(
@@ -1305,16 +1351,16 @@ def _run(
         v0=case.v0,
         g=problem.g,
         dt_out=2e-4 if fine else None,
-        t_end=t_end,
     )
 
 
 def _horizon_short(scens: list[_Scen], exact: list[_Exact]) -> bool:
-    """Whether a window's exact largest stroke comes after (or near) the end of its
-    transcription, which ends before the window does."""
+    """Whether a run's last window's exact largest stroke comes after (or near) the end
+    of its transcription (the others end where the next starts)."""
     for sc in scens:
         w = _window_of(sc, exact, _CUT_MOVE)  # a cut moves with the design
-        if w is not None and sc.t_end < w.t_next and w.t_top > sc.t0 + 0.9 * (sc.t_end - sc.t0):
+        last = w is not None and math.isinf(w.t_next)
+        if last and w.t_top > sc.t0 + 0.9 * (sc.t_end - sc.t0):
             return True
     return False
 
@@ -1335,33 +1381,18 @@ def _windows_of(sc: _Scen, exact: list[_Exact]) -> list[_Window]:
     return []
 
 
-def _states_moved(
-    problem: Sizing, scens: list[_Scen], exact: list[_Exact], s: np.ndarray, values: dict
-) -> bool:
-    """Whether the scenarios no longer match the exact run of design ``s``: its windows
-    were cut differently (an unloading cut appeared, vanished or moved by more than
-    :data:`_CUT_MOVE`), or the state a later window starts from, as the NLP predicted it
-    (see :func:`_linearised`), misses the exact run's by more than 0.2 mm or 2 cm/s: the
-    fixed point is not reached yet.  ``values`` are the design's, as :func:`_values`."""
-    for sc in scens:
+def _windows_moved(scens: list[_Scen], exact: list[_Exact], starts: list[float]) -> bool:
+    """Whether the scenarios' windows no longer match the exact run of the round's
+    design: a cut appeared, vanished or lies more than :data:`_CUT_MOVE` from where the
+    NLP's solution put it (``starts``, the windows' starts)."""
+    for sc, t0 in zip(scens, starts, strict=True):
         windows = _windows_of(sc, exact)
         if not windows:
             continue  # a timing the exact sweep did not run: nothing to compare with
         mine = [o for o in scens if o.case == sc.case and _same_start(o.start, sc.start)]
         if len(windows) != len(mine):
             return True
-        if sc.x0 is None:
-            continue
-        w = _window_of(sc, exact)
-        if w is None:
-            if min(abs(o.t0 - sc.t0) for o in windows) > _CUT_MOVE:
-                return True
-            case = problem.load_cases[sc.case]
-            state = _state_at(problem, values, case, sc.start, sc.t0)
-        else:
-            state = (w.x0, w.v0, w.x_max)
-        x0, v0, x_max = (float(v) for v in sc.start_state(s))
-        if abs(state[0] - x0) > 2e-4 or abs(state[2] - x_max) > 2e-4 or abs(state[1] - v0) > 2e-2:
+        if min(abs(w.t0 - t0) for w in windows) > _CUT_MOVE:
             return True
     return False
 

@@ -60,11 +60,13 @@ class Scenario:
     maximum of the distortion and is what a single pulse needs (the exact re-simulation,
     with the true hysteresis, is the judge).
 
-    A later deceleration of a sequence is transcribed on its own window [t0, t_end], from
-    the state (``x0``, ``v0``) the exact simulation reached at t0, with the largest
-    distortion so far fixed at ``x_max``: the seat then reloads along its unloading line
-    and yields again on the backbone beyond x_max, which is exact up to the window's
-    largest distortion (after it, a new unloading would need the memory to grow).
+    A later piece of a run (a later deceleration of a sequence, or the run after an
+    unloading) is transcribed on its own window [t0, t_end], from the scaled state ``z0``
+    (CasADi symbols: the solver chains it to the previous window's end state, see
+    :attr:`TrajectoryNLP.z_end`) or from (``x0``, ``v0``), with the largest distortion so
+    far fixed at ``x_max``: the seat then reloads along its unloading line and yields
+    again on the backbone beyond x_max, which is exact up to the window's largest
+    distortion (after it, a new unloading would need the memory to grow).
     """
 
     pulse: Pulse
@@ -81,6 +83,7 @@ class Scenario:
     x0: float | None = None
     x_max: float | None = None
     dri: bool = False  # carry the spine model's (δ, δ′) and output DRI (seatopt.dri)
+    z0: object = None  # the whole scaled initial state (SX column), overriding x0 and v0
 
 
 @dataclass
@@ -97,6 +100,7 @@ class TrajectoryNLP:
     nodes: np.ndarray  # mesh node times
     node_x: ca.MX  # distortion at the nodes (m), for warm starts and plots
     guess: Callable[..., np.ndarray]  # (t, x[, spine δ]) samples -> w0
+    z_end: ca.MX  # the scaled state at t_end, for a window that continues from it
     dri: ca.MX | None = None  # ω²δ/g at every evaluation point, if the scenario asks
 
 
@@ -166,8 +170,10 @@ def _dynamics(seat: ForceLaw, sc: Scenario):
 
 
 def _initial_state(seat: ForceLaw, sc: Scenario) -> list:
-    """Scaled initial state: ``x0`` if given, else statically loaded by the weight if it
-    is on; moving at v0."""
+    """Scaled initial state: ``z0`` if given; else ``x0`` if given, else statically loaded
+    by the weight if it is on; moving at v0."""
+    if sc.z0 is not None:
+        return [sc.z0[i] for i in range(_states(seat, sc))]
     x0 = seat.slack if sc.x0 is None else sc.x0
     if sc.weight and sc.x0 is None:
         x0 = x0 + sc.mass * sc.g / seat.stiffness  # the weight stays in the elastic range
@@ -190,7 +196,7 @@ def _theta(theta):
     return theta
 
 
-def transcribe(seat: ForceLaw, sc: Scenario, method=None, theta=None) -> TrajectoryNLP:
+def transcribe(seat: ForceLaw, sc: Scenario, method=None, theta=None, span=None) -> TrajectoryNLP:
     """Transcribe the trajectory of ``seat`` in ``sc``.
 
     The seat's parameters may be CasADi SX expressions of the symbols ``theta[0]`` (an SX
@@ -199,6 +205,10 @@ def transcribe(seat: ForceLaw, sc: Scenario, method=None, theta=None) -> Traject
     intervals, so that the NLP graph (MX) stays small and builds in milliseconds whatever
     the number of intervals; the pulse enters as its numeric value at every evaluation
     point.
+
+    ``span``, MX expressions (t0, t_end), makes the window's ends move with the solution:
+    the mesh laid on [sc.t0, sc.t_end] is stretched onto them, and the pulse is then
+    evaluated symbolically at the moving points.
     """
     method = Collocation() if method is None else method
     nodes = mesh(sc.pulse, sc.t_end, method.intervals, sc.knots, sc.t0)
@@ -206,9 +216,40 @@ def transcribe(seat: ForceLaw, sc: Scenario, method=None, theta=None) -> Traject
     th_sx, th_mx = _theta(theta)
     rhs = _dynamics(seat, sc)
     z0 = ca.Function("z0", [th_sx], [ca.vertcat(*_initial_state(seat, sc))])(th_mx)
+    grid = _Grid(sc.pulse, nodes, span)
     if isinstance(method, Collocation):
-        return _collocation(rhs, nz, z0, nodes, sc, method.degree, th_sx, th_mx)
-    return _shooting(rhs, nz, z0, nodes, sc, method.substeps, th_sx, th_mx)
+        return _collocation(rhs, nz, z0, grid, sc, method.degree, th_sx, th_mx)
+    return _shooting(rhs, nz, z0, grid, sc, method.substeps, th_sx, th_mx)
+
+
+class _Grid:
+    """The mesh's interval lengths and the pulse at given fractions of every interval:
+    numbers on a fixed window, MX expressions on a moving one (see :func:`transcribe`)."""
+
+    def __init__(self, pulse: Pulse, nodes: np.ndarray, span=None):
+        self.pulse, self.nodes, self.span = pulse, nodes, span
+        self.hs = np.diff(nodes)
+
+    def lengths(self):
+        if self.span is None:
+            return ca.DM(self.hs).T
+        return ca.DM(self.hs).T * self._stretch()
+
+    def _stretch(self):
+        t0, t_end = self.span
+        return (t_end - t0) / (self.nodes[-1] - self.nodes[0])
+
+    def pulse_at(self, frac: np.ndarray):
+        """The pulse at t_i + frac[j]·h_i: a (len(frac), n) matrix, DM or MX."""
+        times = self.nodes[:-1][None, :] + frac[:, None] * self.hs[None, :]
+        if self.span is None:
+            acc = np.asarray(self.pulse(times.ravel(order="F")), dtype=float)
+            return ca.DM(acc.reshape(times.shape, order="F"))
+        t_sx = ca.SX.sym("t")
+        pulse = ca.Function("pulse", [t_sx], [self.pulse(t_sx)])
+        offsets = ca.DM(times.ravel(order="F") - self.nodes[0]).T
+        acc = pulse.map(times.size)(self.span[0] + offsets * self._stretch())
+        return ca.reshape(acc, times.shape[0], times.shape[1])
 
 
 def _radau(degree: int) -> tuple[np.ndarray, np.ndarray]:
@@ -226,7 +267,7 @@ def _radau(degree: int) -> tuple[np.ndarray, np.ndarray]:
     return tau, c_mat
 
 
-def _collocation(rhs, nz, z0, nodes, sc: Scenario, degree, th_sx, th_mx) -> TrajectoryNLP:
+def _collocation(rhs, nz, z0, grid: _Grid, sc: Scenario, degree, th_sx, th_mx) -> TrajectoryNLP:
     tau, c_mat = _radau(degree)
     zs, zc = ca.SX.sym("zs", nz), ca.SX.sym("zc", nz, degree)
     h, a = ca.SX.sym("h"), ca.SX.sym("a", degree)
@@ -243,13 +284,13 @@ def _collocation(rhs, nz, z0, nodes, sc: Scenario, degree, th_sx, th_mx) -> Traj
         [zs, ca.vec(zc), h, a, th_sx],
         [ca.vertcat(*defects), ca.vertcat(*decel), ca.vertcat(*stroke)],
     )
+    nodes = grid.nodes
     n = nodes.size - 1
-    hs = np.diff(nodes)
-    times = nodes[:-1][None, :] + tau[1:, None] * hs[None, :]  # (degree, n)
-    acc = np.asarray(sc.pulse(times.ravel(order="F")), dtype=float).reshape(times.shape, order="F")
+    times = nodes[:-1][None, :] + tau[1:, None] * grid.hs[None, :]  # (degree, n)
+    acc = grid.pulse_at(tau[1:])
     w = ca.MX.sym("z", nz * degree, n)
     starts = ca.horzcat(z0, w[nz * (degree - 1) :, : n - 1])
-    d, dec, x = step.map(n)(starts, w, ca.DM(hs).T, ca.DM(acc), ca.repmat(th_mx, 1, n))
+    d, dec, x = step.map(n)(starts, w, grid.lengths(), acc, ca.repmat(th_mx, 1, n))
     node_x = ca.vertcat(z0[0], w[nz * (degree - 1), :].T) * sc.x_scale
     t_eval = times.ravel(order="F")
 
@@ -259,10 +300,11 @@ def _collocation(rhs, nz, z0, nodes, sc: Scenario, degree, th_sx, th_mx) -> Traj
     dri = None
     if sc.dri:  # the spine state δ, already in DRI units, at every collocation point
         dri = ca.vec(w[[j * nz + nz - 2 for j in range(degree)], :])
-    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, dri)
+    z_end = w[nz * (degree - 1) :, n - 1]  # the last Radau point is the interval's end
+    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, z_end, dri)
 
 
-def _shooting(rhs, nz, z0, nodes, sc: Scenario, substeps, th_sx, th_mx) -> TrajectoryNLP:
+def _shooting(rhs, nz, z0, grid: _Grid, sc: Scenario, substeps, th_sx, th_mx) -> TrajectoryNLP:
     zs, ze = ca.SX.sym("zs", nz), ca.SX.sym("ze", nz)
     h, a = ca.SX.sym("h"), ca.SX.sym("a", 2 * substeps + 1)
     hh = h / substeps
@@ -285,15 +327,12 @@ def _shooting(rhs, nz, z0, nodes, sc: Scenario, substeps, th_sx, th_mx) -> Traje
         [zs, ze, h, a, th_sx],
         [zi - ze, ca.vertcat(*decel), ca.vertcat(*stroke)],
     )
+    nodes, hs = grid.nodes, grid.hs
     n = nodes.size - 1
-    hs = np.diff(nodes)
-    frac = np.arange(2 * substeps + 1) / (2 * substeps)
-    t_pulse = nodes[:-1][None, :] + frac[:, None] * hs[None, :]
-    acc = np.asarray(sc.pulse(t_pulse.ravel(order="F")), dtype=float)
-    acc = acc.reshape(t_pulse.shape, order="F")
+    acc = grid.pulse_at(np.arange(2 * substeps + 1) / (2 * substeps))
     w = ca.MX.sym("z", nz, n)
     starts = ca.horzcat(z0, w[:, : n - 1])
-    d, dec, x = step.map(n)(starts, w, ca.DM(hs).T, ca.DM(acc), ca.repmat(th_mx, 1, n))
+    d, dec, x = step.map(n)(starts, w, grid.lengths(), acc, ca.repmat(th_mx, 1, n))
     t_out = nodes[:-1][None, :] + (np.arange(1, substeps + 1) / substeps)[:, None] * hs[None, :]
     t_eval = t_out.ravel(order="F")
     node_x = ca.vertcat(z0[0], w[0, :].T) * sc.x_scale
@@ -302,10 +341,10 @@ def _shooting(rhs, nz, z0, nodes, sc: Scenario, substeps, th_sx, th_mx) -> Traje
         return _guess_from_samples(t_s, x_s, nodes[1:], nz, sc, spine)
 
     dri = ca.vec(w[nz - 2, :]) if sc.dri else None  # at the nodes only
-    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, dri)
+    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, w[:, n - 1], dri)
 
 
-def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, dri) -> TrajectoryNLP:
+def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, z_end, dri) -> TrajectoryNLP:
     n = w.numel()
     return TrajectoryNLP(
         w=w,
@@ -318,6 +357,7 @@ def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, dri) -> Tr
         nodes=nodes,
         node_x=node_x,
         guess=guess,
+        z_end=z_end,
         dri=dri,
     )
 
@@ -328,8 +368,8 @@ def _guess_from_samples(t_s, x_s, at, nz, sc: Scenario, spine=None) -> np.ndarra
     x = np.interp(at, t_s, x_s)
     v = np.gradient(x, at) if at.size > 1 else np.zeros_like(x)
     cols = [x / sc.x_scale, v / sc.v_scale]
-    if sc.memory and nz - 2 * sc.dri == 3:
-        cols.append(np.maximum.accumulate(x) / sc.x_scale)
+    if sc.memory and nz - 2 * sc.dri == 3:  # the samples' running maximum, from their start
+        cols.append(np.interp(at, t_s, np.maximum.accumulate(x_s)) / sc.x_scale)
     if sc.dri:
         t_d, delta, rate = spine if spine is not None else (at, 0 * at, 0 * at)
         cols += [

@@ -80,13 +80,7 @@ PINNED: dict[str, Pinned] = {
 
 # Solver failures still open at the hand-over (xfail strict: each must start passing, and
 # then this entry goes, once the solver is fixed).
-SOLVER_FAILURES = {
-    "min-mass-three-axis.toml": (
-        "unverified: on the longitudinal case (first + second deceleration) the NLP's smooth "
-        "hysteresis memory misreads the second deceleration's stroke by mm to cm (0.3048 m "
-        "against the exact 0.3009 m at the returned design), so verification fails"
-    ),
-}
+SOLVER_FAILURES: dict[str, str] = {}
 
 
 def _cases() -> list:

@@ -1,16 +1,32 @@
 """The sizing optimiser against known optima (closed forms, brute force)."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 from bruteforce import brute_force
 
 from seatopt import pulses
-from seatopt.solve import Axis, LoadCase, Sizing, Var, solve
+from seatopt.problem import build_sizing, load_sizing
+from seatopt.solve import (
+    _NLP,
+    Axis,
+    LoadCase,
+    Sizing,
+    Var,
+    _axis_problems,
+    _exact_row,
+    _free_variables,
+    _run,
+    _scenarios,
+    _values,
+    solve,
+)
 
 M = 90.718474
 G = 9.80665
+PROBLEMS = Path(__file__).resolve().parent.parent / "problems"
 
 
 def test_velocity_step_into_crushable_absorber_known_optimum():
@@ -89,3 +105,28 @@ def test_min_mass_crushable_against_brute_force_grid():
     assert result.status == "optimal"
     best = brute_force(sizing)
     assert best.value * (1 - 1e-4) <= result.objective["value"] <= best.grid_value * 1.01
+
+
+def test_second_deceleration_nlp_at_a_fixed_design_matches_the_exact_run():
+    """The NLP of Table I's first and second deceleration (0.5 s apart, the three-axis
+    seat's longitudinal case) with the design held fixed: its windows chained by their
+    states, the cut at the first largest stroke moved by the NLP to where its velocity
+    vanishes.  The NLP's largest stroke (made in the second deceleration, after the
+    rebound and 0.6 s of free flight) must agree with the exact simulator's within the
+    verification's 1 mm, and the cut must sit where the exact run turns (its unloading
+    event) within 0.1 ms, a thirtieth of the window's mean interval (measured: 1 µs; a cut
+    left where the mesh was laid would miss by the design's move, ~10 ms per 0.1 of
+    scaled strength).  The design lies next to the brute-force optimum (18.8 g, 23.6 Hz).
+    """
+    sizing = build_sizing(load_sizing(PROBLEMS / "min-mass-three-axis.toml"))
+    sub = _axis_problems(sizing)[0]
+    free = _free_variables(sub)
+    s = np.array([0.34, 0.75])
+    _, _, _, exact = _exact_row(sub, free, s, 5)
+    nlp = _NLP(sub, free, _scenarios(sub, exact), {}, None, (s, s))
+    w, stats = nlp.solve(nlp.guess(s))
+    assert stats["return_status"] == "Solve_Succeeded"
+    run = _run(sub, _values(sub, free, s), sub.load_cases[0], None)
+    turn = min((e.t for e in run.events if e.kind == "unloading"), key=lambda t: abs(t - 0.16))
+    assert abs(nlp.starts(w)[1] - turn) < 1e-4
+    assert abs(nlp.figures(w)[0][0] - run.max_stroke) < 1e-3

@@ -1,6 +1,7 @@
 """The CasADi transcription converges to the exact solution at its expected order."""
 
 import math
+from dataclasses import replace
 
 import casadi as ca
 import numpy as np
@@ -75,3 +76,40 @@ def test_mesh_has_every_pulse_corner_and_a_fixed_count():
     segments = len({0.0, 0.4, *pulse.corners(), *knots}) - 1
     assert np.max(np.diff(nodes)) < 0.4 / (50 - segments)
     assert nodes[0] == 0.0 and nodes[-1] == pytest.approx(0.4)
+
+
+def test_chained_windows_with_a_moving_cut_follow_one_trajectory():
+    """Three windows, each starting from the previous one's end state (``z0`` chained to
+    ``z_end``), the first two meeting at a cut that the NLP moves (``span``): the mesh is
+    laid with the cut at 30 ms and stretched to put it at 31 ms.  Newton on the joint
+    defects must give the one Duhamel trajectory, at the stretched nodes, as accurately as
+    one window does (the half-sine is smooth on both sides of the moving cut and its end,
+    at 50 ms, is a fixed window boundary).  Tolerance: the single window's own bound at a
+    comparable mesh (test_grid_convergence_order: 5e-8 m at 56 intervals; here 3 × 28).
+    """
+    seat = seats.Elastic(k=(2 * math.pi * F_N) ** 2 * M, smoothing=1e-10)
+    pulse = pulses.HalfSine(A0, WIDTH)
+    t_ref, t_cut = 0.03, 0.031
+    cut = ca.MX.sym("t_cut")
+    windows = [(0.0, t_ref, (0.0, cut)), (t_ref, WIDTH, (cut, WIDTH)), (WIDTH, 0.07, None)]
+    trajs = []
+    for t0, t1, span in windows:
+        sc = Scenario(pulse, M, False, t1, 0.05, 1.0, t0=t0)
+        theta = None
+        if trajs:
+            z0 = ca.SX.sym("z0", 2)
+            sc, theta = replace(sc, z0=z0), (z0, trajs[-1].z_end)
+        trajs.append(transcribe(seat, sc, Collocation(intervals=28), theta, span))
+    w = ca.vertcat(*(tr.w for tr in trajs))
+    defects = ca.Function("d", [w, cut], [ca.vertcat(*(tr.defects for tr in trajs))])
+    t_fine = np.linspace(0, 0.07, 7001)
+    w0 = np.concatenate([tr.guess(t_fine, _duhamel(t_fine)) for tr in trajs])
+    sol = ca.rootfinder("defects", "newton", defects, {"abstol": 1e-13})(w0, t_cut)
+    x_nodes = ca.Function("x", [w], [ca.vertcat(*(tr.node_x for tr in trajs))])(sol)
+    stretched = [
+        trajs[0].nodes * t_cut / t_ref,
+        t_cut + (trajs[1].nodes - t_ref) * (WIDTH - t_cut) / (WIDTH - t_ref),
+        trajs[2].nodes,
+    ]
+    error = np.abs(np.array(x_nodes).ravel() - _duhamel(np.concatenate(stretched)))
+    assert np.max(error) < 5e-8
