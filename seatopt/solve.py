@@ -704,18 +704,29 @@ class _NLP:
         # Windows cut at unloadings (see _windows) start on a kink of the memory law, where
         # the narrow band costs IPOPT 50-90 iterations instead of 10-20.  Measured on
         # transport 50 and 130 ft/s: 2.2 s of 3.5 s of IPOPT, for 0.005 % of objective.
-        narrow = not any(sc.at_unloading and not sc.sequence for sc in self.scens)
+        # A sequence's narrow stage waits until a round fails to verify (see narrow()).
+        narrow = not any(sc.at_unloading or sc.sequence for sc in self.scens)
+        self.eps_final = _EPS[0]
         if narrow and stats["return_status"] in _CONVERGED:
             # Narrower still: with the mesh's knots at the exact kinks, the softplus band
             # then lies inside one interval and the NLP's optimum converges to the exact
             # one instead of stopping ~1e-4 short of it (the 0.005 band's own error).
-            kind = "narrow" if any(sc.sequence for sc in self.scens) else "warm"
-            w_fine, fine = self._run(kind, w, _EPS[1])
-            if fine["return_status"] in _CONVERGED:
-                self.eps_final = _EPS[1]
-                return w_fine, fine
-        self.eps_final = _EPS[0]
+            return self.narrow(w, "warm") or (w, stats)
         return w, stats
+
+    def narrow(self, w: np.ndarray, kind: str = "narrow") -> tuple[np.ndarray, dict] | None:
+        """The narrow ε = 1e-4 stage from a wide solution w (None if IPOPT does not
+        converge): ``narrow`` caps it at :data:`_NARROW_ITER` iterations."""
+        w_fine, fine = self._run(kind, w, _EPS[1])
+        if fine["return_status"] not in _CONVERGED:
+            return None
+        self.eps_final = _EPS[1]
+        return w_fine, fine
+
+    @property
+    def defers_narrow(self) -> bool:
+        """Whether a round should try :meth:`narrow` when it fails to verify."""
+        return self.eps_final == _EPS[0] and any(sc.sequence for sc in self.scens)
 
     def _run(self, kind: str, w0: np.ndarray, eps: float) -> tuple[np.ndarray, dict]:
         solver = self._solver(kind)
@@ -750,7 +761,8 @@ _EPS = (5e-3, 1e-4)  # kink smoothing of the NLP, as a fraction of the elastic d
 # A sequence's later deceleration meets the seat after the rebound and free flight, whose
 # re-contact moves across the mesh with the design: where it moved far from its knot, the
 # narrow band cost IPOPT its 600 iterations (measured on the three-axis seat), and where
-# it did not, 10-30.  The narrow stage of a sequence gets _NARROW_ITER.
+# it did not, 10-30.  A sequence's narrow stage runs only for a round that the wide band
+# fails to verify (its error in the rebound reaches ~1 mm), with _NARROW_ITER.
 _NARROW_ITER = 60
 _WARM = {
     "ipopt.mu_strategy": "monotone",
@@ -1245,6 +1257,11 @@ def _from_start(
             nlp = _NLP(replace(problem, method=method), free, scens, backoff, options, box)
             w, stats = nlp.solve(nlp.guess(s0), fallback=fallback)
         cand = _candidate(problem, free, nlp, w, stats, sweep)
+        if not cand["verified"] and nlp.defers_narrow and stats["return_status"] in _CONVERGED:
+            fine = nlp.narrow(w)  # the wide band's own error may be what failed
+            if fine is not None:
+                w, stats = fine
+                cand = _candidate(problem, free, nlp, w, stats, sweep)
         s, exact = cand["s"], cand["exact"]
         if verbose:
             print(

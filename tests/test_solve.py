@@ -113,11 +113,13 @@ def test_second_deceleration_nlp_at_a_fixed_design_matches_the_exact_run():
     states, the cut at the first largest stroke moved by the NLP to where its velocity
     vanishes.  The NLP's largest stroke (made in the second deceleration, after the
     rebound and 0.6 s of free flight) must agree with the exact simulator's within the
-    verification's 1 mm, and the cut must sit where the exact run turns (its unloading
-    event) within 0.1 ms, a thirtieth of the window's mean interval (measured: 1 µs; a cut
-    left where the mesh was laid would miss by the design's move, ~10 ms per 0.1 of
-    scaled strength).  The design lies next to the brute-force optimum (18.8 g, 23.6 Hz).
-    """
+    verification's 1 mm with the wide smoothing band (measured 0.5 mm), and within 0.2 mm
+    after the narrow stage a round runs when the wide band fails to verify (measured
+    0.06 mm: the band's error shrinks with it).  The cut must sit where the exact run
+    turns (its unloading event) within 0.1 ms, a thirtieth of the window's mean interval
+    (measured: 6 µs; a cut left where the mesh was laid would miss by the design's move,
+    ~10 ms per 0.1 of scaled strength).  The design lies next to the brute-force optimum
+    (18.8 g, 23.6 Hz)."""
     sizing = build_sizing(load_sizing(PROBLEMS / "min-mass-three-axis.toml"))
     sub = _axis_problems(sizing)[0]
     free = _free_variables(sub)
@@ -130,3 +132,6 @@ def test_second_deceleration_nlp_at_a_fixed_design_matches_the_exact_run():
     turn = min((e.t for e in run.events if e.kind == "unloading"), key=lambda t: abs(t - 0.16))
     assert abs(nlp.starts(w)[1] - turn) < 1e-4
     assert abs(nlp.figures(w)[0][0] - run.max_stroke) < 1e-3
+    w, _ = nlp.narrow(w)
+    assert abs(nlp.starts(w)[1] - turn) < 1e-4
+    assert abs(nlp.figures(w)[0][0] - run.max_stroke) < 2e-4
