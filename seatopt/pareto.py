@@ -542,14 +542,28 @@ def _verified(points: dict[int, dict]) -> set[int]:
     return {i for i, p in points.items() if p["status"] == "optimal" and p["x"] is not None}
 
 
-def _repairs(spec: FrontSpec, points: dict[int, dict], busy: set[int]) -> list[tuple[int, int]]:
-    """Points to solve again, each from its verified lower neighbour: (index, neighbour).
+OPTIMUM = "optimum"  # a repair's start: the shipped problem's optimum
+
+
+def _repairs(
+    spec: FrontSpec,
+    points: dict[int, dict],
+    busy: set[int],
+    optimum: dict | None = None,
+    g: float = 9.80665,
+) -> list[tuple[int, int | str]]:
+    """Points to solve again, each from its verified lower neighbour or from the shipped
+    problem's ``optimum`` (a point of :func:`_point`; ``g`` converts its peak to the
+    limits' m/s²): (index, neighbour or :data:`OPTIMUM`).
 
     The least objective cannot rise when the limit is relaxed (the feasible set grows), so
     a verified point worse than a verified point below it (by more than 0.1 %) stopped in a
     worse local optimum; its lower neighbour's design is a feasible start that may find the
-    better one.  Each point is repaired at most once, never from the start it was solved
-    from, and never from a point that itself waits for a repair or is being solved.
+    better one.  The verified optimum (solved with all starts) is such a point too, for
+    every limit at or above its own swept figure: measured on the three-axis seat, whose
+    warm-started front stayed in a basin 3-4 % above it.  Each point is repaired at most
+    once, never from the start it was solved from, and never from a point that itself
+    waits for a repair or is being solved.
     """
     good = sorted(_verified(points))
     out = []
@@ -564,7 +578,23 @@ def _repairs(spec: FrontSpec, points: dict[int, dict], busy: set[int]) -> list[t
             if lo not in pending and lo not in busy:
                 out.append((hi, lo))
             pending.add(hi)
+    reach = _reach(spec, optimum, g)
+    for hi in good if reach is not None else ():
+        worse = _objective(spec, points[hi]) > _objective(spec, optimum) * (1 + 1e-3)
+        same = points[hi].get("start_design") == optimum["record"]["design"]
+        free = hi not in pending and hi not in busy and "repair" not in points[hi]
+        if free and worse and not same and spec.limits[hi] >= reach:
+            out.append((hi, OPTIMUM))
     return out
+
+
+def _reach(spec: FrontSpec, optimum: dict | None, g: float) -> float | None:
+    """The verified optimum's own figure of the swept quantity, SI as the limits (None if
+    it is not verified): every limit at or above it admits the optimum's design."""
+    if optimum is None or optimum["status"] != "optimal" or optimum["x"] is None:
+        return None
+    value = optimum["x"] if spec.swept_name == spec.x else optimum["y"]
+    return value * g if spec.swept == "peak_g" else value
 
 
 def pareto(
@@ -633,7 +663,7 @@ def pareto(
         opt = None
     own = executor is None
     ex = Executor() if own else executor
-    run = _Sweep(ex, sizing, spec, starts, warm_starts, sweep, warm, points)
+    run = _Sweep(ex, sizing, spec, starts, warm_starts, sweep, warm, points, optimum=opt)
     front = Front(spec, title=title, source=source, workers=repr(ex), resumed=resumed)
     todo = n - len(points) + (1 if optimum and opt is None else 0)
     try:
@@ -700,15 +730,17 @@ class _Sweep:
     sweep: int
     warm: bool
     points: dict[int, dict] = field(default_factory=dict)
-    running: dict[Any, tuple[int | None, int | None, str]] = field(default_factory=dict)
+    running: dict[Any, tuple[int | None, int | str | None, str]] = field(default_factory=dict)
     designs: dict[Any, dict | None] = field(default_factory=dict)
+    optimum: dict | None = None  # the shipped problem's optimum, once solved
 
-    def submit(self, i: int | None, start_from: int | None, kind: str = "point", ex=None):
+    def submit(self, i: int | None, start_from: int | str | None, kind: str = "point", ex=None):
         """Start point ``i`` (None: the unmodified problem) from point ``start_from``, on
         ``ex`` (default: the sweep's executor); returns the future."""
         spec = self.spec
         problem = self.sizing if i is None else variant(self.sizing, spec, spec.limits[i])
-        start = None if start_from is None else self.points[start_from]["record"]["design"]
+        source = self.optimum if start_from == OPTIMUM else self.points.get(start_from)
+        start = None if start_from is None else source["record"]["design"]
         starts = self.starts if start is None and kind == "point" else self.warm_starts
         fut = (ex or self.ex).submit(solve_point, problem, starts, self.sweep, start)
         self.running[fut] = (i, start_from, kind)
@@ -757,7 +789,7 @@ class _Sweep:
                 continue
             if len(started) < n or not self.warm:
                 return  # repairs wait until every point has been started
-            fixes = _repairs(self.spec, self.points, busy)
+            fixes = _repairs(self.spec, self.points, busy, self.optimum, self.sizing.g)
             if not fixes:
                 return
             self.submit(*fixes[0], "repair")
@@ -769,6 +801,7 @@ class _Sweep:
         point = _finish(fut, self.sizing, self.spec, i, start_from)
         point["start_design"] = self.designs.pop(fut, None)
         if i is None:
+            self.optimum = point
             return f"{self.spec.x}|{self.spec.y}|optimum", point, None
         twin = any(j == i for j, _, _ in self.running.values())
         if kind == "repair":

@@ -177,6 +177,30 @@ def test_a_point_is_not_repaired_from_the_start_it_had():
     assert pareto._repairs(spec, points, set()) == [(2, 1)]
 
 
+def test_a_point_worse_than_the_optimum_at_a_looser_limit_is_repaired_from_it():
+    """The shipped problem's optimum (solved with all starts) is feasible for every limit
+    at or above its own swept figure (here 0.25 m), so a verified point there worse than
+    it by over 0.1 % is solved again from its design: point 2, not point 1 (limit 0.2 m,
+    which the optimum's design exceeds) nor point 3 (within 0.1 %); not while it runs,
+    not twice, not from the start it had, and not from an unverified optimum."""
+    spec = pareto.front_spec(_step_problem(), "stroke", "peak_g", 4, 0.1, 0.4)
+    design = {"vertical": {"crush_force": 1.3e4}}
+    opt = {"x": 0.25, "y": 14.0, "status": "optimal", "record": {"design": design}}
+
+    def pt(x, y, **kw):
+        return {"x": x, "y": y, "status": "optimal", **kw}
+
+    points = {0: pt(0.1, 20.0), 1: pt(0.2, 16.0), 2: pt(0.3, 15.0), 3: pt(0.4, 14.005)}
+    assert pareto._repairs(spec, points, set(), opt) == [(2, pareto.OPTIMUM)]
+    assert pareto._repairs(spec, points, {2}, opt) == []
+    assert pareto._repairs(spec, points, set(), {**opt, "status": "unverified"}) == []
+    assert (
+        pareto._repairs(spec, {**points, 2: pt(0.3, 15.0, start_design=design)}, set(), opt) == []
+    )
+    points[2]["repair"] = {"from": pareto.OPTIMUM, "objective": 15.0, "kept": False}
+    assert pareto._repairs(spec, points, set(), opt) == []
+
+
 def _fake_record(sizing: Sizing) -> dict:
     """A point record of the closed-form front (the sweep machinery under test, not the
     optimiser)."""
