@@ -536,18 +536,14 @@ class _NLP:
             ubw.append([1e3])
         self.groups: list[tuple[tuple[str, str], int, int]] = []
         self.trajs = []
-        cuts = _cut_times(scens)
-        for t_ref, lo_t, hi_t in cuts.values():
-            w.append(ca.MX.sym("u"))  # the cut's time, in units of _CUT_UNIT from t_ref
+        starts = {}  # scenario index -> its moving start time (MX)
+        for k, (t_ref, lo_t, hi_t) in _cut_times(scens).items():
+            u = ca.MX.sym("u")  # the cut's time, in units of _CUT_UNIT from t_ref
+            w.append(u)
             lbw.append([(lo_t - t_ref) / _CUT_UNIT])
             ubw.append([(hi_t - t_ref) / _CUT_UNIT])
-        u_vars = w[len(w) - len(cuts) :]
-        self.t0 = [
-            t_ref + _CUT_UNIT * u for (t_ref, _, _), u in zip(cuts.values(), u_vars, strict=True)
-        ]
-        starts = dict(zip(cuts, self.t0, strict=True))
-        self._cut_keys = set(cuts)
-        self.n_cuts = len(cuts)
+            starts[k] = t_ref + _CUT_UNIT * u
+        self.n_cuts = len(starts)
         x_max = None  # the largest distortion so far, fixed in a chained window (MX)
         g, lbg, ubg = [], [], []
         for k, sc in enumerate(scens):
@@ -621,7 +617,8 @@ class _NLP:
             for y in (t.stroke, t.decel, ca.MX(0) if t.dri is None else t.dri)
         ]
         self._outputs = ca.Function("out", [self.w, eps], outputs)
-        self._starts = ca.Function("starts", [self.w], [ca.vertcat(0, *self.t0)])
+        t0s = [starts.get(k, ca.MX(sc.t0)) for k, sc in enumerate(scens)]
+        self._starts = ca.Function("starts", [self.w], [ca.vertcat(*t0s)])
         self.eps_final = _EPS[0]
 
     def set_backoff(self, backoff: dict) -> None:
@@ -738,11 +735,7 @@ class _NLP:
 
     def starts(self, w: np.ndarray) -> list[float]:
         """Where the solution's windows start: the moving cuts where it put them."""
-        moved = np.array(self._starts(w)).ravel()[1:]
-        cut = iter(moved)
-        return [
-            float(next(cut)) if k in self._cut_keys else sc.t0 for k, sc in enumerate(self.scens)
-        ]
+        return [float(t) for t in np.array(self._starts(w)).ravel()]
 
     def figures(self, w: np.ndarray) -> dict[int, tuple[float, float, float]]:
         """The NLP's own largest stroke (m), peak (m/s²) and DRI (0 if not modelled) of
@@ -917,11 +910,10 @@ def _regula_falsi(fits, top, target: float, iterations: int = 8):
     return best
 
 
-def _case_scens(i: int, e: _Exact, start: float | None, cut: bool, sequence: bool) -> list[_Scen]:
+def _case_scens(i: int, case: LoadCase, e: _Exact, start: float | None, cut: bool) -> list[_Scen]:
     """The scenarios of load case i at one secondary timing: one per deceleration (per
-    piece of it between unloadings, with ``cut``), chained.
-
-    ``sequence``: the case's pulse is a sequence of decelerations."""
+    piece of it between unloadings, with ``cut``), chained."""
+    sequence = isinstance(case.pulse, pulses.Sequence)
     kinks = e.kinks.get(start, ())
     cut = cut and bool(e.cut_windows)  # no cuts with a spine model
     windows = (e.cut_windows if cut else e.windows)[start]
@@ -935,13 +927,11 @@ def _scenarios(problem: Sizing, exact: list[_Exact], extra=(), cut=False) -> lis
     out = []
     for i, (case, e) in enumerate(zip(problem.load_cases, exact, strict=True)):
         starts = {e.peak_start, e.stroke_start} if case.worst else {None}
-        sequence = isinstance(case.pulse, pulses.Sequence)
         for start in sorted(starts, key=lambda v: -1.0 if v is None else v):
-            out += _case_scens(i, e, start, cut, sequence)
+            out += _case_scens(i, case, e, start, cut)
     for i, start in extra:
         if not any(sc.case == i and _same_start(sc.start, start) for sc in out):
-            sequence = isinstance(problem.load_cases[i].pulse, pulses.Sequence)
-            out += _case_scens(i, exact[i], start, cut, sequence)
+            out += _case_scens(i, problem.load_cases[i], exact[i], start, cut)
     return out
 
 
@@ -973,7 +963,8 @@ def solve(
         How many starts the NLP gets: the first (``start``, else the stroke-edge design,
         else the best screened one) is solved to the end; each further one, from the best
         feasible screened designs that are not near a start already tried, is probed with
-        a short IPOPT run and pursued only if its exact objective beats the incumbent.
+        a short IPOPT run and pursued only if its exact objective beats the incumbent;
+        a start whose probe fails is solved on the full mesh if the start itself does.
     sweep : int
         Timings of the secondary pulse in the exact worst-case sweep.
     max_rounds : int
@@ -1056,10 +1047,11 @@ def solve(
             again = (problem, free, probe["s"], probe["exact"], sweep, max_rounds, verbose)
             cut = probe["violation"] >= _PROBE_SLACK and _unloads(probe)  # pursued for its cuts
         elif not best["verified"] or objective0 < best["objective"] * (1 - 1e-4):
-            # The probe failed, but its start is an exact design (feasible: see above)
-            # better than the answer so far: the full mesh from there.  Measured on the
-            # three-axis seat's second deceleration, where the coarse mesh cannot follow
-            # the rebound: the start beat the first start's answer by 7 %.
+            # The probe failed, but its start is an exact, feasible design (see above)
+            # better than the answer so far, or there is no verified answer yet: the full
+            # mesh from there.  Measured on the three-axis seat's second deceleration,
+            # where the coarse mesh cannot follow the rebound: the start beat the first
+            # start's answer by 7 %.
             again, cut = (problem, free, s0, exact0, sweep, max_rounds, verbose), False
         if again is not None:
             cand = _from_start(*again, trust=_PROBE_TRUST, cut=cut)

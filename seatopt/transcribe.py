@@ -231,9 +231,8 @@ class _Grid:
         self.hs = np.diff(nodes)
 
     def lengths(self):
-        if self.span is None:
-            return ca.DM(self.hs).T
-        return ca.DM(self.hs).T * self._stretch()
+        hs = ca.DM(self.hs).T
+        return hs if self.span is None else hs * self._stretch()
 
     def _stretch(self):
         t0, t_end = self.span
