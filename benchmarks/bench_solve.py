@@ -5,6 +5,13 @@ For every shipped sizing problem: seatopt's solve time and verified objective be
 (the constraints as a penalty: any exact violation of stroke, peak limit, break or
 bottoming makes a design infeasible and ranks it by its violation).  Prints JSON.
 
+DE runs twice: with ``tol=1e-6`` (run until its population has collapsed: the baseline
+of sessions 1-4) and with scipy's default ``tol=0.01``, which on the shipped problems
+stops about three times sooner within 0.1 % of the same optimum.  For each run the
+benchmark also records when DE first came within 0.5 % of seatopt's objective
+(``to_target``): a lower bound for any stopping rule DE could be given, since it needs
+the answer to be known.
+
 Targets (issue 4): an objective at least as good (within +0.5 %) and at least 30 times
 faster; a single-load-case problem in under 2 s, a multi-load-case one in under 15 s.
 Each problem's row is also printed to stderr as soon as it is measured; give problem
@@ -38,12 +45,15 @@ BUDGET_S = 900.0
 PROBLEMS = sorted(Path(__file__).resolve().parent.parent.glob("problems/min-*.toml"))
 
 
-def _baseline(sizing, seed: int = 1) -> dict:
+def _baseline(sizing, tol: float, target: float, seed: int = 1) -> dict:
+    """DE on the exact simulator; ``target``: the objective whose +0.5 % DE's
+    ``to_target`` figures are measured against."""
     free = _free_variables(sizing)
     calls = 0
+    reached = None  # when DE's best first came within 0.5 % of the target
 
     def cost(s: np.ndarray) -> float:
-        nonlocal calls
+        nonlocal calls, reached
         calls += 1
         values = _values(sizing, free, s)
         try:
@@ -54,6 +64,8 @@ def _baseline(sizing, seed: int = 1) -> dict:
             return 1e6
         violation = _violation(sizing, exact)
         objective = _objective_value(sizing, values, exact)
+        if reached is None and violation <= 0.0 and objective <= target * 1.005:
+            reached = {"simulations": calls, "time_s": time.perf_counter() - t0}
         return objective if violation <= 0.0 else 1e3 * (1.0 + violation)
 
     t0 = time.perf_counter()
@@ -65,18 +77,33 @@ def _baseline(sizing, seed: int = 1) -> dict:
         cost,
         [(0.0, 1.0)] * len(free),
         seed=seed,
-        tol=1e-6,
+        tol=tol,
         polish=False,
         maxiter=200,
         callback=out_of_time,
     )
     return {
+        "tol": tol,
         "objective": float(res.fun),
         "time_s": time.perf_counter() - t0,
         "simulations": calls,
         "feasible": bool(res.fun < 1e3),
         # Stopped by the budget, not converged: its time is a lower bound of DE's.
         "budget_exhausted": out_of_time(),
+        "to_target": reached,
+    }
+
+
+def _versus(value: float, ours: float, base: dict) -> dict:
+    """Objective ratio, speed-ups and targets of seatopt against one DE run."""
+    ok = bool(base["feasible"] and value <= base["objective"] * 1.005)
+    to = base["to_target"]  # None: never within 0.5 % of seatopt's objective
+    return {
+        "objective_ratio": value / base["objective"] if base["feasible"] else None,
+        "speedup": base["time_s"] / ours,
+        "speedup_to_target": None if to is None else to["time_s"] / ours,
+        "objective_within_0.5%": ok,
+        "speedup_30x": base["time_s"] / ours >= 30.0,
     }
 
 
@@ -87,26 +114,22 @@ def run(names=()) -> dict:
         t0 = time.perf_counter()
         result = solve(sizing)
         ours = time.perf_counter() - t0
-        base = _baseline(sizing)
+        value = float(result.objective["value"]) if result.objective else float("nan")
+        tight = _baseline(sizing, 1e-6, value)
+        default = _baseline(sizing, 0.01, value)
         # A worst-timing case is a sweep of secondary timings (many scenarios): the 15 s
         # class of "a worst-timing multi-load-case problem", like several load cases.
         several = len(sizing.load_cases) > 1 or any(c.worst for c in sizing.load_cases)
         limit = 15.0 if several else 2.0
-        value = float(result.objective["value"]) if result.objective else float("nan")
         rows.append(
             {
                 "problem": path.name,
                 "seatopt": {"status": result.status, "objective": value, "time_s": ours},
-                "differential_evolution": base,
-                "objective_ratio": value / base["objective"] if base["feasible"] else None,
-                "speedup": base["time_s"] / ours,
-                "targets": {
-                    "objective_within_0.5%": bool(
-                        base["feasible"] and value <= base["objective"] * 1.005
-                    ),
-                    "speedup_30x": base["time_s"] / ours >= 30.0,
-                    f"under_{limit:g}s": ours < limit,
-                },
+                "differential_evolution": tight,
+                "differential_evolution_default_tol": default,
+                "versus_tol_1e-6": _versus(value, ours, tight),
+                "versus_default_tol": _versus(value, ours, default),
+                f"under_{limit:g}s": ours < limit,
             }
         )
         print(json.dumps(rows[-1]), file=sys.stderr, flush=True)

@@ -3,7 +3,13 @@
 The public API re-exported here; see the modules for the rest.
 """
 
+import os
 from importlib.metadata import PackageNotFoundError, version
+
+# IPOPT's MUMPS calls OpenBLAS on small blocks, where a second BLAS thread only spins:
+# measured, one thread gives the same or less wall time at 30-40 % less CPU, and leaves
+# the other core to a second Pareto worker.  Read when the IPOPT plugin first loads.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from . import formulas, pulses, seats, units
 from .formulas import srs

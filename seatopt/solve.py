@@ -515,8 +515,10 @@ class _NLP:
         backoff: dict,
         options: dict | None = None,
         box: tuple | None = None,
+        probe: bool = False,
     ):
         self.problem, self.free, self.scens = problem, free, scens
+        self.probe = probe  # a probe only tells a basin: no narrow stage (see solve())
         self.args = (backoff, options, box)  # to rebuild it on another mesh (polish)
         n = len(free)
         s_sx, eps_sx = ca.SX.sym("s", n), ca.SX.sym("eps")
@@ -536,6 +538,7 @@ class _NLP:
             ubw.append([1e3])
         self.groups: list[tuple[tuple[str, str], int, int]] = []
         self.trajs = []
+        self._slices: list[slice] = []  # each trajectory's variables in w
         starts = {}  # scenario index -> its moving start time (MX)
         for k, (t_ref, lo_t, hi_t) in _cut_times(scens).items():
             u = ca.MX.sym("u")  # the cut's time, in units of _CUT_UNIT from t_ref
@@ -576,6 +579,8 @@ class _NLP:
                 span = (starts.get(k, sc.t0), starts.get(k + 1, sc.t_end))
             tr = transcribe(seat, scen, _method(problem, sc), args, span)
             self.trajs.append(tr)
+            at = sum(e.numel() for e in w)
+            self._slices.append(slice(at, at + tr.w.numel()))
             w.append(tr.w)
             lbw.append(tr.lbw)
             ubw.append(tr.ubw)
@@ -619,6 +624,10 @@ class _NLP:
         self._outputs = ca.Function("out", [self.w, eps], outputs)
         t0s = [starts.get(k, ca.MX(sc.t0)) for k, sc in enumerate(scens)]
         self._starts = ca.Function("starts", [self.w], [ca.vertcat(*t0s)])
+        inputs = [ca.MX(x) for t in self.trajs for x in t.inputs]
+        self._inputs = ca.Function("inputs", [self.w, eps], inputs)
+        defects = ca.vertcat(*[t.defects for t in self.trajs])
+        self._defects = ca.Function("defects", [self.w, eps], [defects])
         self.eps_final = _EPS[0]
 
     def set_backoff(self, backoff: dict) -> None:
@@ -644,14 +653,18 @@ class _NLP:
         """IPOPT, built on first use: ``warm`` starts with a small barrier parameter at the
         given point (the start is an exact trajectory of a good design: a large barrier
         would first push it far into the interior and cost hundreds of iterations);
-        ``cold`` is IPOPT's default adaptive barrier, the fallback."""
+        ``cold`` is IPOPT's default adaptive barrier, the fallback.  From a settled start
+        (:meth:`guess`) the warm solves of the shipped problems take at most 120
+        iterations; one that fails to converge within :data:`_WARM_ITER` is given up
+        (a narrow stage that failed once ran to 600 iterations, 3.6 s, on the duplex
+        seat, and then the wide answer is kept anyway)."""
         if kind not in self._solvers:
             opts = {
                 "ipopt.print_level": 0,
                 "ipopt.sb": "yes",  # no banner
                 "print_time": 0,
                 "ipopt.tol": 1e-8,
-                "ipopt.max_iter": 600,
+                "ipopt.max_iter": 600 if kind == "cold" else _WARM_ITER,
                 **(_WARM if kind != "cold" else {"ipopt.mu_strategy": "adaptive"}),
                 **self._options,
                 **({"ipopt.max_iter": _NARROW_ITER} if kind == "narrow" else {}),
@@ -660,7 +673,8 @@ class _NLP:
         return self._solvers[kind]
 
     def guess(self, s0: np.ndarray) -> np.ndarray:
-        """Initial point: design s0 and trajectories from its exact simulation."""
+        """Initial point: design s0 and trajectories from its exact simulation, settled
+        onto the NLP's own model (:meth:`_settled`)."""
         problem = self.problem
         values = _values(problem, self.free, s0)
         parts = [np.asarray(s0, dtype=float)]
@@ -687,8 +701,27 @@ class _NLP:
         parts.append(np.zeros(self.n_cuts))  # the cuts where the start design has them
         for tr, t in zip(trajs, self.trajs, strict=True):
             spine = spine_response(tr.t, tr.occupant) if t.dri is not None else None
-            parts.append(t.guess(tr.t, tr.x, spine))
-        return np.concatenate(parts)
+            parts.append(t.guess(tr.t, tr.x, tr.v, spine))
+        return self._settled(np.concatenate(parts))
+
+    def _settled(self, w: np.ndarray) -> np.ndarray:
+        """The guess w with its trajectories settled onto the NLP's own model (see
+        :func:`seatopt.transcribe._settler`), window after window, and the peak variable
+        lifted to the settled peak; w itself if settling leaves larger defects."""
+        eps = _EPS[0]
+        out = w.copy()
+        for k, (t, at) in enumerate(zip(self.trajs, self._slices, strict=True)):
+            z0, hs, acc, theta = self._inputs(out, eps)[4 * k : 4 * k + 4]
+            out[at] = t.settle(z0, hs, acc, theta, out[at])
+        before = np.max(np.abs(np.array(self._defects(w, eps))), initial=0.0)
+        after = np.max(np.abs(np.array(self._defects(out, eps))), initial=0.0)
+        if not after <= before:
+            return w
+        if self.problem.objective == "peak_g":
+            values = self._outputs(out, eps)
+            peak = max(float(ca.mmax(values[3 * k + 1])) for k in range(len(self.trajs)))
+            out[self.n_free] = peak / self.peak_scale
+        return out
 
     def solve(self, w0: np.ndarray, fallback: bool = True) -> tuple[np.ndarray, dict]:
         """Solve from w0: narrow smoothing straight away from the warm start; if IPOPT does
@@ -702,7 +735,8 @@ class _NLP:
         # the narrow band costs IPOPT 50-90 iterations instead of 10-20.  Measured on
         # transport 50 and 130 ft/s: 2.2 s of 3.5 s of IPOPT, for 0.005 % of objective.
         # A sequence's narrow stage waits until a round fails to verify (see narrow()).
-        narrow = not any(sc.at_unloading or sc.sequence for sc in self.scens)
+        # A probe's answer only ranks its basin: the narrow band's 1e-4 is wasted on it.
+        narrow = not (self.probe or any(sc.at_unloading or sc.sequence for sc in self.scens))
         self.eps_final = _EPS[0]
         if narrow and stats["return_status"] in _CONVERGED:
             # Narrower still: with the mesh's knots at the exact kinks, the softplus band
@@ -723,7 +757,8 @@ class _NLP:
     @property
     def defers_narrow(self) -> bool:
         """Whether a round should try :meth:`narrow` when it fails to verify."""
-        return self.eps_final == _EPS[0] and any(sc.sequence for sc in self.scens)
+        sequence = any(sc.sequence for sc in self.scens)
+        return sequence and not self.probe and self.eps_final == _EPS[0]
 
     def _run(self, kind: str, w0: np.ndarray, eps: float) -> tuple[np.ndarray, dict]:
         solver = self._solver(kind)
@@ -819,21 +854,75 @@ def _stroke_edge(problem: Sizing, free: list[_Free], sweep: int, base: np.ndarra
     it make the NLP's starts.
     """
     i_f = next(i for i, f in enumerate(free) if f.name in _FORCES)
-    s = base.copy()
 
     def fits(level: float):
+        s = base.copy()
         s[i_f] = level
         row = _exact_row(problem, free, s, sweep)
         if row is None:
             return None
-        return _stroke_margin(problem, _values(problem, free, s), row[3]), row[3]
+        return _stroke_margin(problem, _values(problem, free, s), row[3]), row
 
-    top = fits(1.0)
-    if top is None or top[0] > 1.0:
-        return None  # even the strongest seat overruns its stroke
-    level, _ = _regula_falsi(fits, (1.0, top), target=0.99)
-    s[i_f] = level
-    return _exact_row(problem, free, s, sweep)
+    return _edge_level(fits, target=0.99)
+
+
+def _edge_level(fits, target: float):
+    """The row of a low force level whose stroke margin is at most ``target``, to 0.5 %
+    of the margin, or None if even the strongest seat (level 1) overruns.
+
+    ``fits(level)`` gives (margin, row), or None where the design cannot be simulated.
+    First a bracket [lo, hi] with margin(lo) > target ≥ margin(hi): the level halves from
+    0.5 down to the first that does not fit (level 1 is tried only if 0.5 does not);
+    :data:`_BISECTIONS` bisections, then regula falsi with the Illinois modification,
+    narrow it.  The margin need not fall monotonically with the level (a weaker seat can
+    stroke less if its largest stroke moves to another part of the pulse): on the
+    three-axis seat's second deceleration it fits on [0.34, 0.40] and above 0.435 of
+    the strength's range but not between, at 0.75 of the frequency's.  Secants from
+    the halving bracket [0.25, 0.5] went to the upper crossing (a start 7 % heavier);
+    bisecting first keeps the lower one, as the scan down in eighths this replaced did,
+    at 7 exact runs an edge design on transport 80 ft/s against its 11-12.
+    """
+    ok = lambda got: got is not None and got[0] <= target  # noqa: E731
+    hi = best = None
+    level = 0.5
+    while True:
+        got = fits(level)
+        if ok(got):
+            hi, m_hi, best = level, got[0], got[1]
+            if level == 0.0:
+                return best  # even the weakest seat fits
+            level = 0.0 if level < 0.04 else 0.5 * level
+            continue
+        lo, m_lo = level, None if got is None else got[0]
+        if hi is not None:
+            break
+        top = fits(1.0)
+        if not ok(top):
+            return None  # even the strongest seat overruns its stroke
+        hi, m_hi, best = 1.0, top[0], top[1]
+        break
+    for _ in range(_BISECTIONS):  # toward the lowest crossing before the secants
+        if -(m_hi - target) < 5e-3 * target:
+            break
+        mid = 0.5 * (lo + hi)
+        got = fits(mid)
+        if ok(got):
+            hi, m_hi, best = mid, got[0], got[1]
+        else:
+            lo, m_lo = mid, None if got is None else got[0]
+    f_hi, f_lo = m_hi - target, None if m_lo is None else m_lo - target
+    for _ in range(8):
+        if -f_hi < 5e-3 * target:
+            break
+        mid = 0.5 * (lo + hi) if f_lo is None else hi - f_hi * (hi - lo) / (f_hi - f_lo)
+        mid = min(max(mid, lo + 0.02 * (hi - lo)), hi - 0.02 * (hi - lo))
+        got = fits(mid)
+        if ok(got):
+            hi, f_hi, best = mid, got[0] - target, got[1]
+            f_lo = None if f_lo is None else 0.5 * f_lo  # Illinois: the stale end halves
+        else:
+            lo, f_lo = mid, None if got is None else got[0] - target
+    return best
 
 
 def _edge_profile(problem: Sizing, free: list[_Free], sweep: int) -> list:
@@ -858,6 +947,7 @@ def _edge_profile(problem: Sizing, free: list[_Free], sweep: int) -> list:
     return top + rest
 
 
+_BISECTIONS = 2  # see _edge_level
 # Levels of the non-force parameters on the stroke edge, by how many there are: the top
 # level (stiffest, roomiest) first, the constant-force seat's neighbour.
 _EDGE_LEVELS = ((), (1.0, 0.75, 0.5, 0.25, 0.05), (1.0, 0.5, 0.1), (1.0, 0.4))
@@ -873,41 +963,6 @@ def _stroke_margin(problem: Sizing, values: dict, exact: list[_Exact]) -> float:
         x_end = min(axis.stroke_limit, seat.break_stroke, seat.bottoming_stroke)
         margin = max(margin, e.stroke / x_end, 1.0 if (e.broke or e.bottomed) else 0.0)
     return margin
-
-
-def _regula_falsi(fits, top, target: float, iterations: int = 8):
-    """The least level whose stroke margin is at most ``target``, to 0.5 % of the margin.
-
-    The margin need not fall monotonically with the level (a weaker seat can stroke less
-    if its largest stroke moves to another part of the pulse), so the levels are first
-    scanned down from the top in eighths to the first that does not fit; regula falsi
-    with the Illinois modification then narrows that bracket [lo, hi], margin(lo) >
-    target ≥ margin(hi).  Returns (level, exact) of the best fitting level found.
-    """
-    hi, (m_hi, e_hi) = top[0], top[1]
-    lo, m_lo = None, None
-    for level in np.linspace(hi, 0.0, 9)[1:]:
-        got = fits(level)
-        if got is None or got[0] > target:
-            lo, m_lo = level, None if got is None else got[0]
-            break
-        hi, m_hi, e_hi = level, got[0], got[1]
-    if lo is None:
-        return hi, e_hi  # even the weakest seat fits
-    f_hi, f_lo = m_hi - target, None if m_lo is None else m_lo - target
-    best = (hi, e_hi)
-    for _ in range(iterations):
-        if -f_hi < 5e-3 * target:
-            break
-        mid = 0.5 * (lo + hi) if f_lo is None else hi - f_hi * (hi - lo) / (f_hi - f_lo)
-        mid = min(max(mid, lo + 0.02 * (hi - lo)), hi - 0.02 * (hi - lo))
-        got = fits(mid)
-        if got is not None and got[0] <= target:
-            hi, f_hi, best = mid, got[0] - target, (mid, got[1])
-            f_lo = None if f_lo is None else 0.5 * f_lo  # Illinois: the stale end halves
-        else:
-            lo, f_lo = mid, None if got is None else got[0] - target
-    return best
 
 
 def _case_scens(i: int, case: LoadCase, e: _Exact, start: float | None, cut: bool) -> list[_Scen]:
@@ -1020,6 +1075,12 @@ def solve(
         cold = _from_start(problem, free, first[2], first[3], sweep, max_rounds, verbose)
         if cold is not None and (best is None or _better(cold, best)):
             best = cold
+        elif cold is not None and cold["stats"]["return_status"] in _INFEASIBLE:
+            # The warm run stopped at its iteration cap nearer feasibility, but the cold
+            # one converged to a point of local infeasibility: the problem's verdict.
+            said = f"{cold['stats']['return_status']} from the cold start; reported: the warm "
+            said += f"start's design, nearer feasibility ({best['stats']['return_status']})"
+            best = {**best, "infeasible_detected": True, "message": said}
     tried = [first[2]] + ([] if best is None else [best["s"]])
     probes = 0
     for violation, objective0, s0, exact0 in screened:
@@ -1030,7 +1091,7 @@ def solve(
         probes += 1
         # A probe runs on a coarse mesh: it only has to tell whether this basin is better.
         coarse = replace(problem, method=replace(problem.method, intervals=_coarse(problem)))
-        probe = _from_start(coarse, free, s0, exact0, sweep, 1, verbose, _PROBE, False)
+        probe = _from_start(coarse, free, s0, exact0, sweep, 1, verbose, _PROBE, False, probe=True)
         if probe is None:
             tried.append(s0)
             continue
@@ -1173,7 +1234,8 @@ def _unsolved(problem: Sizing, free: list[_Free], row, why: str) -> dict:
     )
 
 
-_LATER_ROUND = {"ipopt.max_iter": 200}
+_WARM_ITER = 200
+_LATER_ROUND = {"ipopt.max_iter": _WARM_ITER}
 _NEAR = 0.1  # scaled distance below which two starts are taken to lie in one basin
 
 
@@ -1223,11 +1285,13 @@ def _from_start(
     fallback=True,
     trust=None,
     cut=False,
+    probe=False,
 ):
     """One start: solve, verify, exchange timings and back off until verified.  Without
     ``fallback`` IPOPT only gets its warm start (see :meth:`_NLP.solve`); with ``cut``
     the windows are cut at unloadings from the first round on (else from the first round
-    that fails to verify on a run that unloads, see :func:`_windows`)."""
+    that fails to verify on a run that unloads, see :func:`_windows`); a ``probe`` is
+    solved on the wide band only."""
     backoff: dict = {}
     extra: list = []
     scens = _scenarios(problem, exact0, cut=cut)
@@ -1246,7 +1310,7 @@ def _from_start(
             w, stats = nlp.solve(w, fallback=False)
         else:
             box = None if trust is None else (s_trust - trust, s_trust + trust)
-            nlp = _NLP(replace(problem, method=method), free, scens, backoff, options, box)
+            nlp = _NLP(replace(problem, method=method), free, scens, backoff, options, box, probe)
             w, stats = nlp.solve(nlp.guess(s0), fallback=fallback)
         cand = _candidate(problem, free, nlp, w, stats, sweep)
         if not cand["verified"] and nlp.defers_narrow and stats["return_status"] in _CONVERGED:
@@ -1515,6 +1579,7 @@ def _result(
     if cand["violation"] > 1e-9:
         diagnosis = diagnosis or _diagnosis(problem, exact)
         ipopt_says = cand["stats"]["return_status"] in _INFEASIBLE
+        ipopt_says = ipopt_says or cand.get("infeasible_detected", False)
         if ipopt_says or diagnosis["no_seat_can"]:
             status = "infeasible"
     unit = "g" if problem.objective == "peak_g" else "kg"
@@ -1542,7 +1607,7 @@ def _result(
         status=status,
         success=status == "optimal",
         verified=cand["verified"],
-        message=cand["stats"]["return_status"],
+        message=cand.get("message", cand["stats"]["return_status"]),
         x=cand["s"],
         fun=cand["objective"],
         objective={"name": problem.objective, "value": cand["objective"], "unit": unit},

@@ -20,7 +20,8 @@ distortions by ``x_scale`` (the stroke limit), rates by ``v_scale`` (the pulse's
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
+from functools import cache
 
 import casadi as ca
 import numpy as np
@@ -99,9 +100,13 @@ class TrajectoryNLP:
     times: np.ndarray  # the evaluation points' times
     nodes: np.ndarray  # mesh node times
     node_x: ca.MX  # distortion at the nodes (m), for warm starts and plots
-    guess: Callable[..., np.ndarray]  # (t, x[, spine δ]) samples -> w0
+    guess: Callable[..., np.ndarray]  # (t, x, v[, spine δ]) samples -> w0
     z_end: ca.MX  # the scaled state at t_end, for a window that continues from it
     dri: ca.MX | None = None  # ω²δ/g at every evaluation point, if the scenario asks
+    # What the intervals are given (MX: initial state, lengths, pulse, θ), and the
+    # interval-by-interval solve of the defects from them (see _settler).
+    inputs: tuple = ()
+    settle: Callable[..., np.ndarray] | None = None
 
 
 def mesh(pulse: Pulse, t_end: float, intervals: int, knots=(), t0: float = 0.0) -> np.ndarray:
@@ -251,6 +256,7 @@ class _Grid:
         return ca.reshape(acc, times.shape[0], times.shape[1])
 
 
+@cache
 def _radau(degree: int) -> tuple[np.ndarray, np.ndarray]:
     """Radau points τ (with 0 prepended) and the derivative matrix C[j, r] = ℓ_j'(τ_r)."""
     tau = np.append(0.0, ca.collocation_points(degree, "radau"))
@@ -292,15 +298,17 @@ def _collocation(rhs, nz, z0, grid: _Grid, sc: Scenario, degree, th_sx, th_mx) -
     d, dec, x = step.map(n)(starts, w, grid.lengths(), acc, ca.repmat(th_mx, 1, n))
     node_x = ca.vertcat(z0[0], w[nz * (degree - 1), :].T) * sc.x_scale
     t_eval = times.ravel(order="F")
+    inputs = (z0, grid.lengths(), acc, th_mx)
 
-    def guess(t_s: np.ndarray, x_s: np.ndarray, spine=None) -> np.ndarray:
-        return _guess_from_samples(t_s, x_s, t_eval, nz, sc, spine)
+    def guess(t_s: np.ndarray, x_s: np.ndarray, v_s=None, spine=None) -> np.ndarray:
+        return _guess_from_samples(t_s, x_s, v_s, t_eval, nz, sc, spine)
 
     dri = None
     if sc.dri:  # the spine state δ, already in DRI units, at every collocation point
         dri = ca.vec(w[[j * nz + nz - 2 for j in range(degree)], :])
     z_end = w[nz * (degree - 1) :, n - 1]  # the last Radau point is the interval's end
-    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, z_end, dri)
+    out = _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, z_end, dri)
+    return replace(out, inputs=inputs, settle=_settler(step, nz, n))
 
 
 def _shooting(rhs, nz, z0, grid: _Grid, sc: Scenario, substeps, th_sx, th_mx) -> TrajectoryNLP:
@@ -332,15 +340,50 @@ def _shooting(rhs, nz, z0, grid: _Grid, sc: Scenario, substeps, th_sx, th_mx) ->
     w = ca.MX.sym("z", nz, n)
     starts = ca.horzcat(z0, w[:, : n - 1])
     d, dec, x = step.map(n)(starts, w, grid.lengths(), acc, ca.repmat(th_mx, 1, n))
+    inputs = (z0, grid.lengths(), acc, th_mx)
     t_out = nodes[:-1][None, :] + (np.arange(1, substeps + 1) / substeps)[:, None] * hs[None, :]
     t_eval = t_out.ravel(order="F")
     node_x = ca.vertcat(z0[0], w[0, :].T) * sc.x_scale
 
-    def guess(t_s: np.ndarray, x_s: np.ndarray, spine=None) -> np.ndarray:
-        return _guess_from_samples(t_s, x_s, nodes[1:], nz, sc, spine)
+    def guess(t_s: np.ndarray, x_s: np.ndarray, v_s=None, spine=None) -> np.ndarray:
+        return _guess_from_samples(t_s, x_s, v_s, nodes[1:], nz, sc, spine)
 
     dri = ca.vec(w[nz - 2, :]) if sc.dri else None  # at the nodes only
-    return _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, w[:, n - 1], dri)
+    out = _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, w[:, n - 1], dri)
+    return replace(out, inputs=inputs, settle=_settler(step, nz, n))
+
+
+def _settler(step: ca.Function, nz: int, n: int):
+    """The trajectory that satisfies the defects exactly, interval after interval from
+    the initial state, each interval's unknowns (collocation states, or a shooting
+    interval's end) found by Newton's method from a guess: (z0, lengths, pulse, θ, w0)
+    -> w, numbers in and out.
+
+    Started from an exact run's samples, IPOPT begins off its own model wherever the
+    smooth law departs from the exact one: after the largest stroke a memoryless seat
+    reloads along its backbone where the exact one unloads elastically (defects of 3e-2
+    on the cargo 180 ft/s seat), and its small warm-start barrier then once needed 600
+    iterations.  From the settled trajectory only the limits can be off.
+    """
+    col, n_a, n_th = step.size1_in(1), step.size1_in(3), step.size1_in(4)
+    w_sx, zs = ca.SX.sym("w", col), ca.SX.sym("zs", nz)
+    h, a, th = ca.SX.sym("h"), ca.SX.sym("a", n_a), ca.SX.sym("th", n_th)
+    residual = ca.Function("residual", [w_sx, zs, h, a, th], [step(zs, w_sx, h, a, th)[0]])
+    newton = ca.rootfinder(
+        "newton", "newton", residual, {"error_on_fail": False, "max_iter": 30, "abstol": 1e-12}
+    )
+    w_mx, zs_mx = ca.MX.sym("w", col), ca.MX.sym("zs", nz)
+    h_mx, a_mx, th_mx = ca.MX.sym("h"), ca.MX.sym("a", n_a), ca.MX.sym("th", n_th)
+    w_new = newton(w_mx, zs_mx, h_mx, a_mx, th_mx)
+    one = ca.Function("settle", [zs_mx, w_mx, h_mx, a_mx, th_mx], [w_new[col - nz :], w_new])
+    sweep = one.mapaccum("settle_all", n)
+
+    def settle(z0, hs, acc, theta, w0: np.ndarray) -> np.ndarray:
+        theta = ca.repmat(ca.DM(theta), 1, n)
+        _, w = sweep(z0, ca.reshape(ca.DM(w0), col, n), hs, acc, theta)
+        return np.array(ca.vec(w)).ravel()
+
+    return settle
 
 
 def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, z_end, dri) -> TrajectoryNLP:
@@ -361,11 +404,15 @@ def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, z_end, dri
     )
 
 
-def _guess_from_samples(t_s, x_s, at, nz, sc: Scenario, spine=None) -> np.ndarray:
-    """Initial guess for the trajectory variables from a (t, x) sample of a simulation and,
-    for a scenario with the spine model, (t, δ, δ′) samples of its response (SI)."""
+def _guess_from_samples(t_s, x_s, v_s, at, nz, sc: Scenario, spine=None) -> np.ndarray:
+    """Initial guess for the trajectory variables from (t, x, v) samples of a simulation
+    (v, if not given, a finite difference of x over the points) and, for a scenario with
+    the spine model, (t, δ, δ′) samples of its response (SI)."""
     x = np.interp(at, t_s, x_s)
-    v = np.gradient(x, at) if at.size > 1 else np.zeros_like(x)
+    if v_s is not None:
+        v = np.interp(at, t_s, v_s)
+    else:
+        v = np.gradient(x, at) if at.size > 1 else np.zeros_like(x)
     cols = [x / sc.x_scale, v / sc.v_scale]
     if sc.memory and nz - 2 * sc.dri == 3:  # the samples' running maximum, from their start
         cols.append(np.interp(at, t_s, np.maximum.accumulate(x_s)) / sc.x_scale)

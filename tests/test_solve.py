@@ -16,6 +16,7 @@ from seatopt.solve import (
     Sizing,
     Var,
     _axis_problems,
+    _edge_level,
     _exact_row,
     _free_variables,
     _run,
@@ -135,3 +136,61 @@ def test_second_deceleration_nlp_at_a_fixed_design_matches_the_exact_run():
     w, _ = nlp.narrow(w)
     assert abs(nlp.starts(w)[1] - turn) < 1e-4
     assert abs(nlp.figures(w)[0][0] - run.max_stroke) < 2e-4
+
+
+def _counted(margin):
+    """A ``fits`` for :func:`_edge_level` from a margin function, counting its calls."""
+    calls = []
+
+    def fits(level):
+        calls.append(level)
+        return margin(level), level  # the "row" is the level itself
+
+    return fits, calls
+
+
+# The stroke margin of the three-axis seat's longitudinal axis at 0.75 of its frequency
+# range, against the strength level: exact runs at steps of 0.01 (session 5).
+_LEVELS = np.linspace(0.25, 0.55, 31)
+_MARGINS = np.array(
+    [2.1061, 2.0086, 1.9145, 1.8216, 1.7272, 1.627, 1.5149, 1.3835, 1.2223, 0.9921, 0.6069]
+    + [0.3652, 0.4766, 0.773, 0.9242, 0.9881, 1.012, 1.0134, 1.0023, 0.9842, 0.9621]
+    + [0.9375, 0.9114, 0.8842, 0.8562, 0.8277, 0.7988, 0.7698, 0.7405, 0.7111, 0.6816]
+)
+
+
+def test_edge_level_keeps_the_lower_of_two_crossings():
+    """The measured margin above (linear between the samples, continued linearly beyond
+    them) fits from its lowest crossing, at 0.34 + 0.01 (0.9921 − 0.99) / (0.9921 − 0.6069)
+    = 0.340055, to 0.40, and above 0.435, not between.  The edge must be the lowest
+    crossing, the least force that fits (mass grows with the force): the level found
+    within the 0.5 % band of the margin below the target (margin in [0.985, 0.99]), in
+    the lower fitting range, and in no more runs than the scan in eighths plus secants
+    it replaced (11-12; this steep crossing takes 11).  Secants straight from the
+    halving bracket [0.25, 0.5] converge to the upper crossing near 0.435 instead (0.437
+    measured with no bisections): the bisections are what this tests."""
+
+    def margin(level):
+        slope_lo = (_MARGINS[1] - _MARGINS[0]) / 0.01
+        slope_hi = (_MARGINS[-1] - _MARGINS[-2]) / 0.01
+        if level < _LEVELS[0]:
+            return _MARGINS[0] + slope_lo * (level - _LEVELS[0])
+        if level > _LEVELS[-1]:
+            return _MARGINS[-1] + slope_hi * (level - _LEVELS[-1])
+        return float(np.interp(level, _LEVELS, _MARGINS))
+
+    fits, calls = _counted(margin)
+    level = _edge_level(fits, target=0.99)
+    assert 0.340055 <= level < 0.40
+    assert 0.985 <= margin(level) <= 0.99
+    assert len(calls) <= 12
+
+
+def test_edge_level_at_the_ends_of_the_range():
+    """Level 1 overruns: no edge design (None), after at most two runs (0.5, then 1).
+    Even level 0 fits: level 0 is the edge (the weakest seat of the box)."""
+    fits, calls = _counted(lambda level: 1.2)
+    assert _edge_level(fits, target=0.99) is None
+    assert calls == [0.5, 1.0]
+    fits, _ = _counted(lambda level: 0.5)
+    assert _edge_level(fits, target=0.99) == 0.0

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from seatopt import pulses, seats
+from seatopt.simulate import simulate
 from seatopt.transcribe import Collocation, MultipleShooting, Scenario, mesh, transcribe
 
 M = 90.718474
@@ -113,3 +114,36 @@ def test_chained_windows_with_a_moving_cut_follow_one_trajectory():
     ]
     error = np.abs(np.array(x_nodes).ravel() - _duhamel(np.concatenate(stretched)))
     assert np.max(error) < 5e-8
+
+
+@pytest.mark.parametrize(
+    "method", [Collocation(intervals=40), MultipleShooting(intervals=40, substeps=2)]
+)
+def test_settled_trajectory_is_the_joint_newton_solution(method):
+    """``settle`` solves the defects interval after interval; Newton on all the defects
+    at once, from the same guess, is an independent solve of the same equations, so the
+    two must agree to the solvers' tolerance (1e-12 on scaled defects; agreement demanded
+    to 1e-9, the accumulation over 40 intervals of a contraction near 1 leaving room).
+    The seat is an elastic-plastic one that yields inside the window (a kink smoothed
+    over 1e-4 of its elastic distortion) with its strength a symbol θ, under the Table I
+    transport 80 ft/s pulse: the nonlinear case the solver settles its starts on."""
+    theta = ca.SX.sym("theta")
+    k = (2 * math.pi * 12.0) ** 2 * M
+    seat = seats.ElasticPlastic(k=k, strength=theta, smoothing=1e-4)
+    pulse = pulses.table_i("transport", 80)
+    sc = Scenario(pulse, M, False, 0.12, 0.3048, pulse.delta_v)
+    strength = 14.0 * G * M
+    tr = transcribe(seat, sc, method, (theta, ca.MX(strength)))
+    exact = simulate(
+        seats.ElasticPlastic(k=k, strength=strength), pulse, mass=M, t_end=0.12, dt_out=1e-4
+    )
+    w0 = tr.guess(exact.t, exact.x, exact.v)
+    inputs = ca.Function("inputs", [tr.w], [ca.MX(x) for x in tr.inputs])(w0)
+    settled = tr.settle(*inputs, w0)
+    defects = ca.Function("d", [tr.w], [tr.defects])
+    joint = ca.rootfinder("defects", "newton", defects, {"abstol": 1e-12})(w0)
+    assert np.max(np.abs(np.array(defects(settled)))) < 1e-10
+    assert np.max(np.abs(settled - np.array(joint).ravel())) < 1e-9
+    # Not a trivial fixed point: the exact run's samples are off the model by its
+    # discretisation and smoothing (measured 5e-5 and more).
+    assert np.max(np.abs(np.array(defects(w0)))) > 1e-5
