@@ -7,7 +7,9 @@ bottoming makes a design infeasible and ranks it by its violation).  Prints JSON
 
 DE runs twice: with ``tol=1e-6`` (run until its population has collapsed: the baseline
 of sessions 1-4) and with scipy's default ``tol=0.01``, which on the shipped problems
-stops about three times sooner within 0.1 % of the same optimum.  For each run the
+stops about three times sooner within 0.1 % of the same optimum (both with
+``polish=False``: scipy's L-BFGS-B polish would difference a penalised, kinked objective,
+costing DE runs for no better answer).  For each run the
 benchmark also records when DE first came within 0.5 % of seatopt's objective
 (``to_target``): a lower bound for any stopping rule DE could be given, since it needs
 the answer to be known.
@@ -45,9 +47,10 @@ BUDGET_S = 900.0
 PROBLEMS = sorted(Path(__file__).resolve().parent.parent.glob("problems/min-*.toml"))
 
 
-def _baseline(sizing, tol: float, target: float, seed: int = 1) -> dict:
+def _baseline(sizing, tol: float, target: float | None, seed: int = 1) -> dict:
     """DE on the exact simulator; ``target``: the objective whose +0.5 % DE's
-    ``to_target`` figures are measured against."""
+    ``to_target`` figures are measured against (None: seatopt's answer is not
+    verified, so there is no target)."""
     free = _free_variables(sizing)
     calls = 0
     reached = None  # when DE's best first came within 0.5 % of the target
@@ -64,7 +67,8 @@ def _baseline(sizing, tol: float, target: float, seed: int = 1) -> dict:
             return 1e6
         violation = _violation(sizing, exact)
         objective = _objective_value(sizing, values, exact)
-        if reached is None and violation <= 0.0 and objective <= target * 1.005:
+        near = target is not None and objective <= target * 1.005
+        if reached is None and violation <= 0.0 and near:
             reached = {"simulations": calls, "time_s": time.perf_counter() - t0}
         return objective if violation <= 0.0 else 1e3 * (1.0 + violation)
 
@@ -115,8 +119,9 @@ def run(names=()) -> dict:
         result = solve(sizing)
         ours = time.perf_counter() - t0
         value = float(result.objective["value"]) if result.objective else float("nan")
-        tight = _baseline(sizing, 1e-6, value)
-        default = _baseline(sizing, 0.01, value)
+        target = value if result.verified else None
+        tight = _baseline(sizing, 1e-6, target)
+        default = _baseline(sizing, 0.01, target)
         # A worst-timing case is a sweep of secondary timings (many scenarios): the 15 s
         # class of "a worst-timing multi-load-case problem", like several load cases.
         several = len(sizing.load_cases) > 1 or any(c.worst for c in sizing.load_cases)

@@ -626,8 +626,7 @@ class _NLP:
         self._starts = ca.Function("starts", [self.w], [ca.vertcat(*t0s)])
         inputs = [ca.MX(x) for t in self.trajs for x in t.inputs]
         self._inputs = ca.Function("inputs", [self.w, eps], inputs)
-        defects = ca.vertcat(*[t.defects for t in self.trajs])
-        self._defects = ca.Function("defects", [self.w, eps], [defects])
+        self._defects = ca.Function("defects", [self.w, eps], [t.defects for t in self.trajs])
         self.eps_final = _EPS[0]
 
     def set_backoff(self, backoff: dict) -> None:
@@ -707,26 +706,34 @@ class _NLP:
     def _settled(self, w: np.ndarray) -> np.ndarray:
         """The guess w with its trajectories settled onto the NLP's own model (see
         :func:`seatopt.transcribe._settler`), window after window, and the peak variable
-        lifted to the settled peak; w itself if settling leaves larger defects."""
+        lifted to the model's peak there.  A window whose settling leaves larger defects
+        than its samples (Newton failed) keeps them, and so do the windows chained to
+        it."""
         eps = _EPS[0]
         out = w.copy()
         for k, (t, at) in enumerate(zip(self.trajs, self._slices, strict=True)):
             z0, hs, acc, theta = self._inputs(out, eps)[4 * k : 4 * k + 4]
-            out[at] = t.settle(z0, hs, acc, theta, out[at])
-        before = np.max(np.abs(np.array(self._defects(w, eps))), initial=0.0)
-        after = np.max(np.abs(np.array(self._defects(out, eps))), initial=0.0)
-        if not after <= before:
-            return w
+            trial = out.copy()
+            trial[at] = t.settle(z0, hs, acc, theta, out[at])
+            if not self._defect(trial, eps, k) <= self._defect(out, eps, k):
+                break
+            out = trial
         if self.problem.objective == "peak_g":
             values = self._outputs(out, eps)
             peak = max(float(ca.mmax(values[3 * k + 1])) for k in range(len(self.trajs)))
             out[self.n_free] = peak / self.peak_scale
         return out
 
+    def _defect(self, w: np.ndarray, eps: float, k: int) -> float:
+        """The largest scaled defect of trajectory k at w."""
+        return float(np.max(np.abs(np.array(self._defects(w, eps)[k])), initial=0.0))
+
     def solve(self, w0: np.ndarray, fallback: bool = True) -> tuple[np.ndarray, dict]:
-        """Solve from w0: narrow smoothing straight away from the warm start; if IPOPT does
-        not converge (and ``fallback``), wide then narrow smoothing (continuation) with the
-        default barrier."""
+        """Solve from w0 on the wide band (ε = 5e-3) with the warm-start barrier; if IPOPT
+        does not converge (and ``fallback``), by continuation ε = 0.05 → 5e-3 with the
+        default adaptive barrier.  A converged solve then takes the narrow stage
+        (:meth:`narrow`, ε = 1e-4), except for a probe, a sequence's windows (deferred,
+        see :attr:`defers_narrow`) and windows cut at an unloading."""
         w, stats = self._run("warm", w0, _EPS[0])
         if fallback and stats["return_status"] not in _CONVERGED:
             w, _ = self._run("cold", w0, 0.05)
@@ -846,7 +853,7 @@ _ROOMIEST = ("natural_frequency", "break_stroke", "plateau", "stroke")
 
 
 def _stroke_edge(problem: Sizing, free: list[_Free], sweep: int, base: np.ndarray):
-    """The design ``base`` with its force sized, by regula falsi on exact simulations,
+    """The design ``base`` with its force sized on exact simulations (:func:`_edge_level`)
     until the largest stroke just fits: (violation, objective, s, exact) or None.
 
     The least-peak seat for a given stroke is a constant-force seat (the bound's ideal),
@@ -868,11 +875,13 @@ def _stroke_edge(problem: Sizing, free: list[_Free], sweep: int, base: np.ndarra
 
 def _edge_level(fits, target: float):
     """The row of a low force level whose stroke margin is at most ``target``, to 0.5 %
-    of the margin, or None if even the strongest seat (level 1) overruns.
+    of the margin, or None if even the strongest seat (level 1) overruns its stroke.
 
     ``fits(level)`` gives (margin, row), or None where the design cannot be simulated.
     First a bracket [lo, hi] with margin(lo) > target ≥ margin(hi): the level halves from
-    0.5 down to the first that does not fit (level 1 is tried only if 0.5 does not);
+    0.5 down to the first that does not fit (level 1 is tried only if 0.5 does not, and
+    is the answer if it fits the stroke, margin ≤ 1, but not the target; a fitting region
+    below a failing 0.5 is not looked for);
     :data:`_BISECTIONS` bisections, then regula falsi with the Illinois modification,
     narrow it.  The margin need not fall monotonically with the level (a weaker seat can
     stroke less if its largest stroke moves to another part of the pulse): on the
@@ -882,7 +891,10 @@ def _edge_level(fits, target: float):
     bisecting first keeps the lower one, as the scan down in eighths this replaced did,
     at 7 exact runs an edge design on transport 80 ft/s against its 11-12.
     """
-    ok = lambda got: got is not None and got[0] <= target  # noqa: E731
+
+    def ok(got) -> bool:
+        return got is not None and got[0] <= target
+
     hi = best = None
     level = 0.5
     while True:
@@ -897,8 +909,10 @@ def _edge_level(fits, target: float):
         if hi is not None:
             break
         top = fits(1.0)
-        if not ok(top):
+        if top is None or top[0] > 1.0:
             return None  # even the strongest seat overruns its stroke
+        if not ok(top):
+            return top[1]  # only the strongest seat fits, with less room than the target
         hi, m_hi, best = 1.0, top[0], top[1]
         break
     for _ in range(_BISECTIONS):  # toward the lowest crossing before the secants
@@ -919,7 +933,9 @@ def _edge_level(fits, target: float):
         got = fits(mid)
         if ok(got):
             hi, f_hi, best = mid, got[0] - target, got[1]
-            f_lo = None if f_lo is None else 0.5 * f_lo  # Illinois: the stale end halves
+            # Illinois-type: the end kept while hi moves has its value halved, so the
+            # secants do not creep towards hi from one side.
+            f_lo = None if f_lo is None else 0.5 * f_lo
         else:
             lo, f_lo = mid, None if got is None else got[0] - target
     return best
@@ -1042,7 +1058,7 @@ def solve(
     if start is not None:
         first = _exact_row(problem, free, _scaled(free, start), sweep_start)
     # A feasible start with no further starts to screen for needs no edge profile (about
-    # 40 exact runs, half a warm Pareto point's time).
+    # 30 exact runs, a third of a warm Pareto point's time).
     lone = first is not None and first[0] <= 1e-9 and starts <= 1
     edge = [] if lone else _edge_profile(problem, free, sweep_start)
     if first is None and edge:
@@ -1075,9 +1091,13 @@ def solve(
         cold = _from_start(problem, free, first[2], first[3], sweep, max_rounds, verbose)
         if cold is not None and (best is None or _better(cold, best)):
             best = cold
-        elif cold is not None and cold["stats"]["return_status"] in _INFEASIBLE:
-            # The warm run stopped at its iteration cap nearer feasibility, but the cold
-            # one converged to a point of local infeasibility: the problem's verdict.
+        elif (
+            cold is not None
+            and best["violation"] > 1e-9
+            and cold["stats"]["return_status"] == "Infeasible_Problem_Detected"
+        ):
+            # The warm run ended nearer feasibility without a verdict (at its iteration
+            # cap, say), but the cold one converged to a point of local infeasibility.
             said = f"{cold['stats']['return_status']} from the cold start; reported: the warm "
             said += f"start's design, nearer feasibility ({best['stats']['return_status']})"
             best = {**best, "infeasible_detected": True, "message": said}
@@ -1235,7 +1255,6 @@ def _unsolved(problem: Sizing, free: list[_Free], row, why: str) -> dict:
 
 
 _WARM_ITER = 200
-_LATER_ROUND = {"ipopt.max_iter": _WARM_ITER}
 _NEAR = 0.1  # scaled distance below which two starts are taken to lie in one basin
 
 
@@ -1301,9 +1320,9 @@ def _from_start(
     nlp = w = None
     for round_ in range(max_rounds):
         if round_ == 1:
-            # Later rounds start next to a solution: one that IPOPT cannot finish in a few
-            # hundred iterations is not worth a cold restart (it is kept only if better).
-            options, fallback = {**(options or {}), **_LATER_ROUND}, False
+            # Later rounds start next to a solution: one that IPOPT cannot finish within
+            # its warm cap is not worth a cold restart (it is kept only if better).
+            fallback = False
         if nlp is not None and w is not None:
             # Only a limit moved: the same NLP, from its own last solution.
             nlp.set_backoff(backoff)

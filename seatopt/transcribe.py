@@ -365,6 +365,22 @@ def _settler(step: ca.Function, nz: int, n: int):
     on the cargo 180 ft/s seat), and its small warm-start barrier then once needed 600
     iterations.  From the settled trajectory only the limits can be off.
     """
+    col = step.size1_in(1)
+    sweep = []  # built on first use: a transcription used outside the solver need not
+
+    def settle(z0, hs, acc, theta, w0: np.ndarray) -> np.ndarray:
+        if not sweep:
+            sweep.append(_newton_sweep(step, nz, n))
+        theta = ca.repmat(ca.DM(theta), 1, n)
+        _, w = sweep[0](z0, ca.reshape(ca.DM(w0), col, n), hs, acc, theta)
+        return np.array(ca.vec(w)).ravel()
+
+    return settle
+
+
+def _newton_sweep(step: ca.Function, nz: int, n: int) -> ca.Function:
+    """Newton on one interval's defects for its unknowns, accumulated over n intervals:
+    (z0, guesses, lengths, pulse, θ) -> (end states, unknowns)."""
     col, n_a, n_th = step.size1_in(1), step.size1_in(3), step.size1_in(4)
     w_sx, zs = ca.SX.sym("w", col), ca.SX.sym("zs", nz)
     h, a, th = ca.SX.sym("h"), ca.SX.sym("a", n_a), ca.SX.sym("th", n_th)
@@ -376,14 +392,7 @@ def _settler(step: ca.Function, nz: int, n: int):
     h_mx, a_mx, th_mx = ca.MX.sym("h"), ca.MX.sym("a", n_a), ca.MX.sym("th", n_th)
     w_new = newton(w_mx, zs_mx, h_mx, a_mx, th_mx)
     one = ca.Function("settle", [zs_mx, w_mx, h_mx, a_mx, th_mx], [w_new[col - nz :], w_new])
-    sweep = one.mapaccum("settle_all", n)
-
-    def settle(z0, hs, acc, theta, w0: np.ndarray) -> np.ndarray:
-        theta = ca.repmat(ca.DM(theta), 1, n)
-        _, w = sweep(z0, ca.reshape(ca.DM(w0), col, n), hs, acc, theta)
-        return np.array(ca.vec(w)).ravel()
-
-    return settle
+    return one.mapaccum("settle_all", n)
 
 
 def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, z_end, dri) -> TrajectoryNLP:

@@ -127,7 +127,11 @@ def test_second_deceleration_nlp_at_a_fixed_design_matches_the_exact_run():
     s = np.array([0.34, 0.75])
     _, _, _, exact = _exact_row(sub, free, s, 5)
     nlp = _NLP(sub, free, _scenarios(sub, exact), {}, None, (s, s))
-    w, stats = nlp.solve(nlp.guess(s))
+    w0 = nlp.guess(s)
+    # The start settled onto the NLP's model, all three chained windows (one with a
+    # moving cut): defects at Newton's tolerance, not the exact samples' misfit.
+    assert max(nlp._defect(w0, 5e-3, k) for k in range(len(nlp.trajs))) < 1e-8
+    w, stats = nlp.solve(w0)
     assert stats["return_status"] == "Solve_Succeeded"
     run = _run(sub, _values(sub, free, s), sub.load_cases[0], None)
     turn = min((e.t for e in run.events if e.kind == "unloading"), key=lambda t: abs(t - 0.16))
@@ -181,9 +185,9 @@ def test_edge_level_keeps_the_lower_of_two_crossings():
 
     fits, calls = _counted(margin)
     level = _edge_level(fits, target=0.99)
-    assert 0.340055 <= level < 0.40
+    assert 0.340055 <= level < 0.3402  # the lower crossing's 0.5 % band ends at 0.340184
     assert 0.985 <= margin(level) <= 0.99
-    assert len(calls) <= 12
+    assert len(calls) <= 11
 
 
 def test_edge_level_at_the_ends_of_the_range():
@@ -194,3 +198,25 @@ def test_edge_level_at_the_ends_of_the_range():
     assert calls == [0.5, 1.0]
     fits, _ = _counted(lambda level: 0.5)
     assert _edge_level(fits, target=0.99) == 0.0
+    # Only level 1 fits the stroke, with less room than the target: it is the edge.
+    fits, _ = _counted(lambda level: 0.995 if level == 1.0 else 1.2)
+    assert _edge_level(fits, target=0.99) == 1.0
+
+
+def test_edge_level_where_the_weaker_designs_cannot_be_simulated():
+    """Below level 0.2 no design can be simulated (``fits`` gives None, as for a corner
+    where the break lies inside the elastic range); above it the margin is 0.1/level,
+    which would reach the target only at 0.101.  The edge is then the least level that
+    can be simulated, to the bracket's resolution: the scan brackets [0.125, 0.25], the
+    two bisections leave [0.1875, 0.21875], and the 8 bisections that follow (no margin
+    at lo to draw a secant from) narrow it by 2^8, to 1.2e-4."""
+
+    def margin(level):
+        return None if level < 0.2 else 0.1 / level
+
+    def fits(level):
+        m = margin(level)
+        return None if m is None else (m, level)
+
+    level = _edge_level(fits, target=0.99)
+    assert 0.2 <= level <= 0.2 + 0.03125 / 2**8
