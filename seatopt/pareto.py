@@ -561,9 +561,12 @@ def _repairs(
     worse local optimum; its lower neighbour's design is a feasible start that may find the
     better one.  The verified optimum (solved with all starts) is such a point too, for
     every limit at or above its own swept figure: measured on the three-axis seat, whose
-    warm-started front stayed in a basin 3-4 % above it.  Each point is repaired at most
-    once, never from the start it was solved from, and never from a point that itself
-    waits for a repair or is being solved.
+    warm-started front stayed in a basin 3-4 % above it.  A point there with no verified
+    answer is solved again from the optimum too (on the three-axis seat, the 12.9 in
+    point's sequence NLP ran out of iterations from its neighbour's design, 68 s, and
+    ended unverified with the exact stroke a third of the NLP's).  Each point is repaired
+    at most once, never from the start it was solved from, and never from a point that
+    itself waits for a repair or is being solved.
     """
     good = sorted(_verified(points))
     out = []
@@ -579,8 +582,11 @@ def _repairs(
                 out.append((hi, lo))
             pending.add(hi)
     reach = _reach(spec, optimum, g)
-    for hi in good if reach is not None else ():
-        worse = _objective(spec, points[hi]) > _objective(spec, optimum) * (1 + 1e-3)
+    for hi in sorted(points) if reach is not None else ():
+        # A point with no verified answer (unverified, failed, or infeasible where the
+        # optimum's design is feasible) is as much in need of a good start.
+        bar = _objective(spec, optimum) * (1 + 1e-3)
+        worse = hi not in good or _objective(spec, points[hi]) > bar
         same = points[hi].get("start_design") == optimum["record"]["design"]
         free = hi not in pending and hi not in busy and "repair" not in points[hi]
         if free and worse and not same and spec.limits[hi] >= reach:

@@ -497,6 +497,47 @@ def _chained(scen: Scenario, theta: tuple, z_prev: ca.MX, x_max, sc: _Scen):
     return scen, args, x_max
 
 
+class _IterationCap(ca.Callback):
+    """IPOPT's iteration callback, stopping a solve after the iterations it is armed with
+    (:meth:`arm`): one solver then serves solves of different caps (the wide stage, and
+    the narrow stage at :data:`_NARROW_CAP` or :data:`_NARROW_ITER`), where a solver per
+    cap costs another IPOPT build (15-30 ms) for every NLP.  IPOPT then reports
+    ``User_Requested_Stop``, which the driver treats as not converged.  Called every
+    :attr:`STEP` iterations: every iteration cost 0.35 ms of Python (5 % of an
+    iteration at 60 intervals)."""
+
+    STEP = 10
+
+    def __init__(self, nx: int, ng: int, n_p: int):
+        ca.Callback.__init__(self)
+        self._sizes = {"x": nx, "lam_x": nx, "g": ng, "lam_g": ng, "f": 1, "lam_p": n_p}
+        self.limit: int | None = None
+        self.count = 0
+        self.construct("iteration_cap", {})
+
+    def arm(self, limit: int | None) -> None:
+        self.limit, self.count = limit, 0
+
+    def get_n_in(self) -> int:
+        return ca.nlpsol_n_out()
+
+    def get_n_out(self) -> int:
+        return 1
+
+    def get_name_in(self, i: int) -> str:
+        return ca.nlpsol_out(i)
+
+    def get_name_out(self, i: int) -> str:
+        return "ret"
+
+    def get_sparsity_in(self, i: int) -> ca.Sparsity:
+        return ca.Sparsity.dense(self._sizes[ca.nlpsol_out(i)], 1)
+
+    def eval(self, arg):
+        self.count += self.STEP
+        return [float(self.limit is not None and self.count >= self.limit)]
+
+
 class _NLP:
     """The NLP of a problem over a set of scenarios (load case, secondary timing).
 
@@ -614,6 +655,7 @@ class _NLP:
         self._nlp = {"x": self.w, "f": f, "g": ca.vertcat(*g), "p": eps}
         self._options = options or {}
         self._solvers: dict[str, ca.Function] = {}
+        self._cap = _IterationCap(self.w.numel(), self.lbg.size, 1)
         self.n_free = n
         self.peak_scale = peak_scale
         outputs = [
@@ -666,7 +708,8 @@ class _NLP:
                 "ipopt.max_iter": 600 if kind == "cold" else _WARM_ITER,
                 **(_WARM if kind != "cold" else {"ipopt.mu_strategy": "adaptive"}),
                 **self._options,
-                **({"ipopt.max_iter": _NARROW_ITER} if kind == "narrow" else {}),
+                "iteration_callback": self._cap,
+                "iteration_callback_step": _IterationCap.STEP,
             }
             self._solvers[kind] = ca.nlpsol("sizing", "ipopt", self._nlp, opts)
         return self._solvers[kind]
@@ -749,13 +792,14 @@ class _NLP:
             # Narrower still: with the mesh's knots at the exact kinks, the softplus band
             # then lies inside one interval and the NLP's optimum converges to the exact
             # one instead of stopping ~1e-4 short of it (the 0.005 band's own error).
-            return self.narrow(w, "warm") or (w, stats)
+            return self.narrow(w) or (w, stats)
         return w, stats
 
-    def narrow(self, w: np.ndarray, kind: str = "narrow") -> tuple[np.ndarray, dict] | None:
-        """The narrow ε = 1e-4 stage from a wide solution w (None if IPOPT does not
-        converge): ``narrow`` caps it at :data:`_NARROW_ITER` iterations."""
-        w_fine, fine = self._run(kind, w, _EPS[1])
+    def narrow(self, w: np.ndarray, cap: int | None = None) -> tuple[np.ndarray, dict] | None:
+        """The narrow ε = 1e-4 stage from a wide solution w, at most ``cap`` iterations
+        (default :data:`_NARROW_CAP`; None if IPOPT does not converge within them)."""
+        cap = _NARROW_CAP if cap is None else cap
+        w_fine, fine = self._run("warm", w, _EPS[1], cap)
         if fine["return_status"] not in _CONVERGED:
             return None
         self.eps_final = _EPS[1]
@@ -767,8 +811,11 @@ class _NLP:
         sequence = any(sc.sequence for sc in self.scens)
         return sequence and not self.probe and self.eps_final == _EPS[0]
 
-    def _run(self, kind: str, w0: np.ndarray, eps: float) -> tuple[np.ndarray, dict]:
+    def _run(self, kind: str, w0: np.ndarray, eps: float, cap: int | None = None):
+        """One IPOPT solve from w0 at smoothing eps, stopped after ``cap`` iterations if
+        given (else at the solver's own limit): (w, stats)."""
         solver = self._solver(kind)
+        self._cap.arm(cap)
         sol = solver(x0=w0, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg, p=eps)
         stats = dict(solver.stats())
         stats["lam_g"] = np.array(sol["lam_g"]).ravel()
@@ -799,6 +846,10 @@ _EPS = (5e-3, 1e-4)  # kink smoothing of the NLP, as a fraction of the elastic d
 # it did not, 10-30.  A sequence's narrow stage runs only for a round that the wide band
 # fails to verify (its error in the rebound reaches ~1 mm), with _NARROW_ITER.
 _NARROW_ITER = 60
+# A single window's narrow stage takes 10-56 iterations on the shipped problems; one that
+# needs more has failed (the duplex seat's pursued probe ran to 200), and the wide answer
+# is kept.
+_NARROW_CAP = 100
 _WARM = {
     "ipopt.mu_strategy": "monotone",
     "ipopt.mu_init": 1e-4,
@@ -1333,7 +1384,7 @@ def _from_start(
             w, stats = nlp.solve(nlp.guess(s0), fallback=fallback)
         cand = _candidate(problem, free, nlp, w, stats, sweep)
         if not cand["verified"] and nlp.defers_narrow and stats["return_status"] in _CONVERGED:
-            fine = nlp.narrow(w)  # the wide band's own error may be what failed
+            fine = nlp.narrow(w, _NARROW_ITER)  # the wide band's own error may be what failed
             if fine is not None:
                 w, stats = fine
                 cand = _candidate(problem, free, nlp, w, stats, sweep)

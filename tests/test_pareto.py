@@ -182,7 +182,8 @@ def test_a_point_worse_than_the_optimum_at_a_looser_limit_is_repaired_from_it():
     at or above its own swept figure (here 0.25 m), so a verified point there worse than
     it by over 0.1 % is solved again from its design: point 2, not point 1 (limit 0.2 m,
     which the optimum's design exceeds) nor point 3 (within 0.1 %); not while it runs,
-    not twice, not from the start it had, and not from an unverified optimum."""
+    not twice, not from the start it had, and not from an unverified optimum.  A point
+    there with no verified answer is, whatever its objective."""
     spec = pareto.front_spec(_step_problem(), "stroke", "peak_g", 4, 0.1, 0.4)
     design = {"vertical": {"crush_force": 1.3e4}}
     opt = {"x": 0.25, "y": 14.0, "status": "optimal", "record": {"design": design}}
@@ -199,6 +200,11 @@ def test_a_point_worse_than_the_optimum_at_a_looser_limit_is_repaired_from_it():
     )
     points[2]["repair"] = {"from": pareto.OPTIMUM, "objective": 15.0, "kept": False}
     assert pareto._repairs(spec, points, set(), opt) == []
+    # With no verified answer at a limit the optimum meets (3), or at one it does not (1):
+    # repaired from it at 3 only, whatever its objective.
+    points[3] = {"x": 0.1, "y": 13.0, "status": "unverified"}
+    points[1] = {"x": None, "y": None, "status": "failed"}
+    assert pareto._repairs(spec, points, set(), opt) == [(3, pareto.OPTIMUM)]
 
 
 def _fake_record(sizing: Sizing) -> dict:
