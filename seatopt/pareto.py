@@ -582,10 +582,10 @@ def _repairs(
                 out.append((hi, lo))
             pending.add(hi)
     reach = _reach(spec, optimum, g)
+    bar = None if reach is None else _objective(spec, optimum) * (1 + 1e-3)
     for hi in sorted(points) if reach is not None else ():
         # A point with no verified answer (unverified, failed, or infeasible where the
         # optimum's design is feasible) is as much in need of a good start.
-        bar = _objective(spec, optimum) * (1 + 1e-3)
         worse = hi not in good or _objective(spec, points[hi]) > bar
         same = points[hi].get("start_design") == optimum["record"]["design"]
         free = hi not in pending and hi not in busy and "repair" not in points[hi]

@@ -696,9 +696,9 @@ class _NLP:
         would first push it far into the interior and cost hundreds of iterations);
         ``cold`` is IPOPT's default adaptive barrier, the fallback.  From a settled start
         (:meth:`guess`) the warm solves of the shipped problems take at most 120
-        iterations; one that fails to converge within :data:`_WARM_ITER` is given up
-        (a narrow stage that failed once ran to 600 iterations, 3.6 s, on the duplex
-        seat, and then the wide answer is kept anyway)."""
+        iterations; one that fails to converge within :data:`_WARM_ITER` is given up.
+        Shorter caps (the narrow stage's) come from the iteration callback
+        (:class:`_IterationCap`), on the same solver."""
         if kind not in self._solvers:
             opts = {
                 "ipopt.print_level": 0,

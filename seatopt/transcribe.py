@@ -20,7 +20,7 @@ distortions by ``x_scale`` (the stroke limit), rates by ``v_scale`` (the pulse's
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from functools import cache
 
 import casadi as ca
@@ -295,10 +295,10 @@ def _collocation(rhs, nz, z0, grid: _Grid, sc: Scenario, degree, th_sx, th_mx) -
     acc = grid.pulse_at(tau[1:])
     w = ca.MX.sym("z", nz * degree, n)
     starts = ca.horzcat(z0, w[nz * (degree - 1) :, : n - 1])
-    d, dec, x = step.map(n)(starts, w, grid.lengths(), acc, ca.repmat(th_mx, 1, n))
+    inputs = (z0, grid.lengths(), acc, th_mx)
+    d, dec, x = step.map(n)(starts, w, inputs[1], acc, ca.repmat(th_mx, 1, n))
     node_x = ca.vertcat(z0[0], w[nz * (degree - 1), :].T) * sc.x_scale
     t_eval = times.ravel(order="F")
-    inputs = (z0, grid.lengths(), acc, th_mx)
 
     def guess(t_s: np.ndarray, x_s: np.ndarray, v_s=None, spine=None) -> np.ndarray:
         return _guess_from_samples(t_s, x_s, v_s, t_eval, nz, sc, spine)
@@ -307,8 +307,8 @@ def _collocation(rhs, nz, z0, grid: _Grid, sc: Scenario, degree, th_sx, th_mx) -
     if sc.dri:  # the spine state δ, already in DRI units, at every collocation point
         dri = ca.vec(w[[j * nz + nz - 2 for j in range(degree)], :])
     z_end = w[nz * (degree - 1) :, n - 1]  # the last Radau point is the interval's end
-    out = _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, z_end, dri)
-    return replace(out, inputs=inputs, settle=_settler(step, nz, n))
+    parts = (ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, z_end, dri)
+    return _assemble(*parts, inputs, _settler(step, nz, n))
 
 
 def _shooting(rhs, nz, z0, grid: _Grid, sc: Scenario, substeps, th_sx, th_mx) -> TrajectoryNLP:
@@ -339,8 +339,8 @@ def _shooting(rhs, nz, z0, grid: _Grid, sc: Scenario, substeps, th_sx, th_mx) ->
     acc = grid.pulse_at(np.arange(2 * substeps + 1) / (2 * substeps))
     w = ca.MX.sym("z", nz, n)
     starts = ca.horzcat(z0, w[:, : n - 1])
-    d, dec, x = step.map(n)(starts, w, grid.lengths(), acc, ca.repmat(th_mx, 1, n))
     inputs = (z0, grid.lengths(), acc, th_mx)
+    d, dec, x = step.map(n)(starts, w, inputs[1], acc, ca.repmat(th_mx, 1, n))
     t_out = nodes[:-1][None, :] + (np.arange(1, substeps + 1) / substeps)[:, None] * hs[None, :]
     t_eval = t_out.ravel(order="F")
     node_x = ca.vertcat(z0[0], w[0, :].T) * sc.x_scale
@@ -349,8 +349,8 @@ def _shooting(rhs, nz, z0, grid: _Grid, sc: Scenario, substeps, th_sx, th_mx) ->
         return _guess_from_samples(t_s, x_s, v_s, nodes[1:], nz, sc, spine)
 
     dri = ca.vec(w[nz - 2, :]) if sc.dri else None  # at the nodes only
-    out = _assemble(ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, w[:, n - 1], dri)
-    return replace(out, inputs=inputs, settle=_settler(step, nz, n))
+    parts = (ca.vec(w), d, dec, x, t_eval, nodes, node_x, guess, w[:, n - 1], dri)
+    return _assemble(*parts, inputs, _settler(step, nz, n))
 
 
 def _settler(step: ca.Function, nz: int, n: int):
@@ -395,7 +395,9 @@ def _newton_sweep(step: ca.Function, nz: int, n: int) -> ca.Function:
     return one.mapaccum("settle_all", n)
 
 
-def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, z_end, dri) -> TrajectoryNLP:
+def _assemble(
+    w, defects, decel, stroke, times, nodes, node_x, guess, z_end, dri, inputs, settle
+) -> TrajectoryNLP:
     n = w.numel()
     return TrajectoryNLP(
         w=w,
@@ -410,6 +412,8 @@ def _assemble(w, defects, decel, stroke, times, nodes, node_x, guess, z_end, dri
         guess=guess,
         z_end=z_end,
         dri=dri,
+        inputs=inputs,
+        settle=settle,
     )
 
 
