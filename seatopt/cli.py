@@ -115,6 +115,7 @@ def _result_json(result) -> dict:
         "active",
         "diagnosis",
         "message",
+        "violation",
     )
     return {k: result.get(k) for k in keys}
 

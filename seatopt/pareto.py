@@ -823,15 +823,27 @@ class _Sweep:
 
 
 def _keep_better(spec: FrontSpec, old: dict, new: dict, note: str, start_from) -> dict:
-    """The better of two solves of one point (verified first, then the lower objective),
-    with the attempt noted under ``note``: from where, its objective, whether it was kept."""
-    ok = new["status"] == "optimal" and new["x"] is not None
-    old_ok = old["status"] == "optimal" and old["x"] is not None
-    better = ok and (not old_ok or _objective(spec, new) < _objective(spec, old))
+    """The better of two solves of one point (:func:`_rank`), with the attempt noted
+    under ``note``: from where, its objective, whether it was kept."""
+    better = _rank(spec, new) < _rank(spec, old)
     kept = dict(new if better else old)
     tried = _objective(spec, new) if new["x"] is not None else None
     kept[note] = {"from": start_from, "objective": tried, "kept": bool(better)}
     return kept
+
+
+def _rank(spec: FrontSpec, p: dict) -> tuple:
+    """A solve's rank among solves of one point, lower is better: a verified one first,
+    by objective; then one with a design, by its exact constraint violation (unknown, as
+    in a record of an older version, counts as the worst), then by objective; then none.
+    Without the violation, of two unverified solves the first was kept: the three-axis
+    seat's 12.9 in point kept 7.865 kg against its repair's 7.660 kg."""
+    if p["x"] is None:
+        return (2, math.inf, math.inf)
+    if p["status"] == "optimal":
+        return (0, 0.0, _objective(spec, p))
+    violation = p.get("record", {}).get("violation")
+    return (1, math.inf if violation is None else violation, _objective(spec, p))
 
 
 def _finish(fut, sizing: Sizing, spec: FrontSpec, i: int | None, warm: int | None) -> dict:

@@ -516,7 +516,8 @@ class _IterationCap(ca.Callback):
         self.construct("iteration_cap", {})
 
     def arm(self, limit: int | None) -> None:
-        self.limit, self.count = limit, 0
+        # IPOPT calls back at iterations 0, STEP, 2 STEP, ...: count is the iteration.
+        self.limit, self.count = limit, -self.STEP
 
     def get_n_in(self) -> int:
         return ca.nlpsol_n_out()
@@ -846,10 +847,10 @@ _EPS = (5e-3, 1e-4)  # kink smoothing of the NLP, as a fraction of the elastic d
 # it did not, 10-30.  A sequence's narrow stage runs only for a round that the wide band
 # fails to verify (its error in the rebound reaches ~1 mm), with _NARROW_ITER.
 _NARROW_ITER = 60
-# A single window's narrow stage takes 10-56 iterations on the shipped problems; one that
-# needs more has failed (the duplex seat's pursued probe ran to 200), and the wide answer
-# is kept.
-_NARROW_CAP = 100
+# A single window's narrow stage takes 9-28 iterations on the shipped problems (session 6,
+# every converged one); one that needs more has failed (the duplex seat's pursued probe
+# ran to the cap, 100 before, 0.57 s), and the wide answer is kept.
+_NARROW_CAP = 50
 _WARM = {
     "ipopt.mu_strategy": "monotone",
     "ipopt.mu_init": 1e-4,
@@ -1113,10 +1114,7 @@ def solve(
     lone = first is not None and first[0] <= 1e-9 and starts <= 1
     edge = [] if lone else _edge_profile(problem, free, sweep_start)
     if first is None and edge:
-        # The stiffest, roomiest edge design (the constant-force seat's neighbour) goes
-        # first whatever its objective: measured, it leads to the best basin more often
-        # than the profile's best point, whose NLP rounds can wander.
-        first = edge.pop(0)
+        first = edge.pop(_first_edge(free, edge))
     screened = edge
     if not edge and (starts > 1 or first is None):
         screened = _screen(problem, free, sweep_start)
@@ -1203,6 +1201,43 @@ def solve(
     if best is None:
         return _failed(problem, "IPOPT failed from every start", t_start)
     return _result(problem, free, best, t_start, 1 + probes)
+
+
+def _first_edge(free: list[_Free], edge: list) -> int:
+    """Which edge design (:func:`_edge_profile`'s rows) the first start takes: the
+    stiffest, roomiest one (the constant-force seat's neighbour, row 0) unless a feasible
+    design of the profile, on the edge (its force above the weakest) and off its softest
+    level, is lighter or gentler by more than :data:`_FAR_BETTER`.
+
+    Within 1.5 % of each other (the single-axis Table I problems) the top design leads to
+    the best basin more often than the profile's best, whose NLP rounds can wander.  Where
+    the best is far better, the top lies in a worse basin: measured on the three-axis
+    seat's second deceleration (4.191 kg against 3.874 kg at 0.75 of the frequency's
+    range), the top's start cost 8 s of the axis's 12 s and ended at 4.190 kg, while the
+    3.872 kg answer came from a probe of the better design; starting there, 5.6 s.  Its
+    lateral axis: 1.02 s against 1.27 s, the same answer.  A design on the softest level
+    hugs the bound of its parameter: the duplex seat's (14.09 g against 20.65 g, at 0.05
+    of the soft stage's frequency) ran its warm solve to the 200-iteration cap, 4.3 s
+    against 1.6 s from the top, which reaches the same 12.166 g; its designs of zero
+    preload fit with room to spare (not edge designs) and, taken first, ended 0.02 %
+    worse.
+    """
+    top = edge[0]
+    others = np.array([f.name not in _FORCES for f in free])
+    softest = min(min(lv) for lv in _EDGE_LEVELS if lv)
+
+    def eligible(row) -> bool:  # feasible, on the edge (not the weakest seat), not softest
+        s = row[2]
+        return row[0] <= 1e-9 and bool(np.all(s[~others] > 0.0) and np.all(s[others] > softest))
+
+    if top[0] > 1e-9:
+        return 0
+    k = min(range(len(edge)), key=lambda i: (not eligible(edge[i]), edge[i][1]))
+    far = eligible(edge[k]) and edge[k][1] < top[1] * (1.0 - _FAR_BETTER)
+    return k if far else 0
+
+
+_FAR_BETTER = 0.05
 
 
 def _left_the_start(first, best: dict | None) -> bool:

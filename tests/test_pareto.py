@@ -412,3 +412,27 @@ def test_design_chart_point_is_the_reports_28_g_seat():
     assert exact["stroke_m"] > x_d
     mass_front = pareto.front_spec(sizing, "stroke", "mass", 2)
     assert pareto.design_chart_points(problem, sizing, mass_front) == []
+
+
+def test_keep_better_ranks_unverified_solves_by_their_violation():
+    """Of two solves of one point: a verified one wins by objective; of two unverified
+    ones, the smaller exact violation wins whatever the objective (a smaller violation is
+    nearer a design that holds), then the objective; an unknown violation (a record of
+    an older version) loses to a known one; a solve with no design never wins."""
+    spec = pareto.FrontSpec("stroke", "mass", "mass", "stroke", ("longitudinal",), (0.3,))
+
+    def pt(status, mass, violation=None):
+        record = {} if violation is None else {"violation": violation}
+        return {"status": status, "x": 0.3, "y": mass, "record": record}
+
+    def kept(old, new):
+        return pareto._keep_better(spec, old, new, "repair", None)["repair"]["kept"]
+
+    assert kept(pt("unverified", 7.865, 2e-3), pt("unverified", 7.660, 1e-3))
+    assert not kept(pt("unverified", 7.660, 1e-3), pt("unverified", 7.865, 2e-3))
+    assert kept(pt("unverified", 7.865, 0.0), pt("unverified", 7.660, 0.0))
+    assert kept(pt("unverified", 7.0), pt("unverified", 7.9, 5e-2))
+    assert kept(pt("unverified", 7.0, 0.0), pt("optimal", 7.9))
+    assert not kept(pt("optimal", 7.0), pt("optimal", 7.9))
+    assert not kept(pt("optimal", 7.9), pt("unverified", 7.0, 0.0))
+    assert not kept(pt("unverified", 7.9, 1.0), {"status": "error", "x": None, "y": None})

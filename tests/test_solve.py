@@ -3,6 +3,7 @@
 import math
 from pathlib import Path
 
+import casadi as ca
 import numpy as np
 import pytest
 from bruteforce import brute_force
@@ -18,7 +19,10 @@ from seatopt.solve import (
     _axis_problems,
     _edge_level,
     _exact_row,
+    _first_edge,
+    _Free,
     _free_variables,
+    _IterationCap,
     _run,
     _scenarios,
     _values,
@@ -201,6 +205,67 @@ def test_edge_level_at_the_ends_of_the_range():
     # Only level 1 fits the stroke, with less room than the target: it is the edge.
     fits, _ = _counted(lambda level: 0.995 if level == 1.0 else 1.2)
     assert _edge_level(fits, target=0.99) == 1.0
+
+
+def test_iteration_cap_stops_ipopt_at_the_armed_iteration():
+    """The cap stops IPOPT at exactly the iteration it is armed with (a multiple of its
+    STEP), and disarmed lets it run to convergence.  The problem: the n-dimensional
+    Rosenbrock function from x = -1.2 (IPOPT's standard start), which IPOPT's default
+    options take more than 20 iterations to solve (its minimum, all ones, has f = 0)."""
+    x = ca.MX.sym("x", 10)
+    f = ca.sum1(100 * (x[1:] - x[:-1] ** 2) ** 2 + (1 - x[:-1]) ** 2)
+    p = ca.MX.sym("p")
+    cap = _IterationCap(10, 1, 1)
+    opts = {"ipopt.print_level": 0, "print_time": 0, "ipopt.sb": "yes"}
+    opts |= {"iteration_callback": cap, "iteration_callback_step": _IterationCap.STEP}
+    solver = ca.nlpsol("s", "ipopt", {"x": x, "f": f, "g": ca.sum1(x) + p, "p": p}, opts)
+    cap.arm(None)
+    sol = solver(x0=np.full(10, -1.2), lbg=-1e3, ubg=1e3, p=0.0)
+    assert solver.stats()["return_status"] == "Solve_Succeeded"
+    assert solver.stats()["iter_count"] > 20
+    assert float(sol["f"]) < 1e-10
+    cap.arm(20)
+    solver(x0=np.full(10, -1.2), lbg=-1e3, ubg=1e3, p=0.0)
+    assert solver.stats()["return_status"] == "User_Requested_Stop"
+    assert solver.stats()["iter_count"] == 20
+
+
+def _rows(objectives, s):
+    """Edge-profile rows (violation, objective, s, exact) of feasible designs."""
+    return [(0.0, o, np.array(x), None) for o, x in zip(objectives, s, strict=True)]
+
+
+def test_first_edge_takes_a_far_better_edge_design():
+    """The edge profiles measured on three shipped problems (exact objectives at the
+    start sweep, s = [force, frequency]); the rule of :func:`_first_edge`: the top row
+    unless an eligible row (feasible, force above 0, frequency above the softest level
+    0.05) is more than 5 % better.
+
+    - three-axis, second deceleration (kg): 3.874 is 7.6 % below 4.191, eligible: row 1;
+    - cargo 130 ft/s (g): the best, 11.106, is 0.5 % below 11.166: the top, row 0;
+    - duplex (g): 14.09 is 32 % below 20.65 but on the softest level (0.05), and the
+      zero-preload rows are not on the edge: none is eligible, row 0.
+    """
+    freq = _Free("a", "natural_frequency", Var(1.0, 10.0))
+    free = [_Free("a", "strength", Var(1.0, 2.0)), freq]
+    three_axis = _rows(
+        [4.19133, 3.87358, 3.98070, 4.20520],
+        [[0.4065, 1.0], [0.3401, 0.75], [0.4115, 0.5], [0.5126, 0.25]],
+    )
+    assert _first_edge(free, three_axis) == 1
+    cargo = _rows(
+        [11.16610, 11.10611, 11.10793, 11.57073, 14.25573],
+        [[0.2756, 1.0], [0.2733, 0.5], [0.2734, 0.75], [0.2912, 0.25], [0.3945, 0.05]],
+    )
+    assert _first_edge(free, cargo) == 0
+    free = [_Free("a", "preload", Var(0.0, 1.0)), freq]
+    duplex = _rows(
+        [20.65378, 14.08956, 18.96024, 20.73112, 20.88258],
+        [[0.0, 1.0], [0.0665, 0.05], [0.0, 0.25], [0.0, 0.5], [0.0, 0.75]],
+    )
+    assert _first_edge(free, duplex) == 0
+    # An infeasible top design keeps its place: the rule ranks feasible designs only.
+    assert _first_edge(free, [(1e-3, *three_axis[0][1:]), *three_axis[1:]]) == 0
 
 
 def test_edge_level_where_the_weaker_designs_cannot_be_simulated():
