@@ -14,6 +14,10 @@ benchmark also records when DE first came within 0.5 % of seatopt's objective
 (``to_target``): a lower bound for any stopping rule DE could be given, since it needs
 the answer to be known.
 
+With ``--literal`` DE also runs as scipy's call reads with the same bounds and
+constraints (:func:`_baseline_literal`: the violation as a ``NonlinearConstraint``, tol
+and polish at their defaults).
+
 Targets (issue 4): an objective at least as good (within +0.5 %) and at least 30 times
 faster; a single-load-case problem in under 2 s, a multi-load-case one in under 15 s.
 Each problem's row is also printed to stderr as soon as it is measured; give problem
@@ -28,7 +32,7 @@ import time
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import differential_evolution
+from scipy.optimize import NonlinearConstraint, differential_evolution
 
 from seatopt.problem import build_sizing, load_sizing
 from seatopt.solve import (
@@ -98,6 +102,53 @@ def _baseline(sizing, tol: float, target: float | None, seed: int = 1) -> dict:
     }
 
 
+def _baseline_literal(sizing, target: float | None, seed: int = 1) -> dict:
+    """DE as scipy's call reads with the same bounds and constraints: the constraint
+    violation as a ``NonlinearConstraint`` (scipy's feasibility rules instead of the
+    penalty), ``tol`` and ``polish`` at their defaults (the polish is then scipy's
+    trust-constr, finite differences on the exact runs).  Objective and constraint share
+    one exact run per design (cached), so ``simulations`` counts designs run."""
+    free = _free_variables(sizing)
+    cache: dict[tuple, tuple[float, float]] = {}
+    reached = None
+
+    def run(s: np.ndarray) -> tuple[float, float]:
+        nonlocal reached
+        key = tuple(float(v) for v in s)
+        if key not in cache:
+            values = _values(sizing, free, s)
+            try:
+                exact = [_exact_case(sizing, values, c, SWEEP) for c in sizing.load_cases]
+                got = (_objective_value(sizing, values, exact), _violation(sizing, exact))
+            except ValueError:
+                got = (1e6, 1e6)
+            cache[key] = got
+            near = target is not None and got[0] <= target * 1.005
+            if reached is None and got[1] <= 0.0 and near:
+                reached = {"simulations": len(cache), "time_s": time.perf_counter() - t0}
+        return cache[key]
+
+    t0 = time.perf_counter()
+    res = differential_evolution(
+        lambda s: run(s)[0],
+        [(0.0, 1.0)] * len(free),
+        seed=seed,
+        constraints=NonlinearConstraint(lambda s: run(s)[1], -np.inf, 0.0),
+    )
+    violation = run(res.x)[1]
+    return {
+        "tol": 0.01,
+        "polish": True,
+        "constraints": "NonlinearConstraint",
+        "objective": float(res.fun),
+        "time_s": time.perf_counter() - t0,
+        "simulations": len(cache),
+        "feasible": bool(violation <= 0.0),
+        "budget_exhausted": False,
+        "to_target": reached,
+    }
+
+
 def _versus(value: float, ours: float, base: dict) -> dict:
     """Objective ratio, speed-ups and targets of seatopt against one DE run."""
     ok = bool(base["feasible"] and value <= base["objective"] * 1.005)
@@ -111,7 +162,7 @@ def _versus(value: float, ours: float, base: dict) -> dict:
     }
 
 
-def run(names=()) -> dict:
+def run(names=(), literal: bool = False) -> dict:
     rows = []
     for path in [p for p in PROBLEMS if not names or p.name in names]:
         sizing = build_sizing(load_sizing(path))
@@ -122,6 +173,11 @@ def run(names=()) -> dict:
         target = value if result.verified else None
         tight = _baseline(sizing, 1e-6, target)
         default = _baseline(sizing, 0.01, target)
+        extra = {}
+        if literal:
+            base = _baseline_literal(sizing, target)
+            extra = {"differential_evolution_literal": base}
+            extra |= {"versus_literal": _versus(value, ours, base)}
         # A worst-timing case is a sweep of secondary timings (many scenarios): the 15 s
         # class of "a worst-timing multi-load-case problem", like several load cases.
         several = len(sizing.load_cases) > 1 or any(c.worst for c in sizing.load_cases)
@@ -134,6 +190,7 @@ def run(names=()) -> dict:
                 "differential_evolution_default_tol": default,
                 "versus_tol_1e-6": _versus(value, ours, tight),
                 "versus_default_tol": _versus(value, ours, default),
+                **extra,
                 f"under_{limit:g}s": ours < limit,
             }
         )
@@ -145,4 +202,6 @@ def run(names=()) -> dict:
 
 
 if __name__ == "__main__":
-    print(json.dumps(run(sys.argv[1:]), indent=2))
+    args = sys.argv[1:]
+    literal = "--literal" in args
+    print(json.dumps(run([a for a in args if a != "--literal"], literal), indent=2))

@@ -285,6 +285,10 @@ def main(argv: list[str] | None = None) -> int:
     except ProblemError as exc:
         print(f"seatopt: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        # A sweep keeps its finished points (its checkpoint); a single solve has none.
+        print("seatopt: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":

@@ -33,7 +33,7 @@ import casadi as ca
 import numpy as np
 from scipy.optimize import OptimizeResult
 
-from . import pulses, seats
+from . import interrupt, pulses, seats
 from .backend import is_symbolic
 from .dri import dri as dri_index
 from .dri import spine_response
@@ -817,7 +817,9 @@ class _NLP:
         given (else at the solver's own limit): (w, stats)."""
         solver = self._solver(kind)
         self._cap.arm(cap)
-        sol = solver(x0=w0, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg, p=eps)
+        with interrupt.watching() as ctrl_c:
+            sol = solver(x0=w0, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg, p=eps)
+        ctrl_c.check()  # IPOPT stopped on Ctrl-C: not a failed solve (see seatopt.interrupt)
         stats = dict(solver.stats())
         stats["lam_g"] = np.array(sol["lam_g"]).ravel()
         stats["f"] = float(sol["f"])
@@ -1000,7 +1002,7 @@ def _edge_profile(problem: Sizing, free: list[_Free], sweep: int) -> list:
     if sum(f.name in _FORCES for f in free) != 1:
         return []
     others = [i for i, f in enumerate(free) if f.name not in _FORCES]
-    levels = _EDGE_LEVELS[min(len(others), len(_EDGE_LEVELS) - 1)]
+    levels = _edge_levels(free)
     rows = []
     for combo in product(levels, repeat=len(others)):
         base = np.array([1.0 if f.name in _ROOMIEST else 0.5 for f in free])
@@ -1013,6 +1015,12 @@ def _edge_profile(problem: Sizing, free: list[_Free], sweep: int) -> list:
         top, rest = [], rows  # the top design could not be simulated or sized
     rest.sort(key=lambda r: (r[0] > 1e-9, r[0] if r[0] > 1e-9 else r[1]))
     return top + rest
+
+
+def _edge_levels(free: list[_Free]) -> tuple[float, ...]:
+    """The levels of each non-force parameter on the stroke-edge profile."""
+    n = sum(f.name not in _FORCES for f in free)
+    return _EDGE_LEVELS[min(n, len(_EDGE_LEVELS) - 1)]
 
 
 _BISECTIONS = 2  # see _edge_level
@@ -1224,7 +1232,7 @@ def _first_edge(free: list[_Free], edge: list) -> int:
     """
     top = edge[0]
     others = np.array([f.name not in _FORCES for f in free])
-    softest = min(min(lv) for lv in _EDGE_LEVELS if lv)
+    softest = min(_edge_levels(free), default=0.0)
 
     def eligible(row) -> bool:  # feasible, on the edge (not the weakest seat), not softest
         s = row[2]

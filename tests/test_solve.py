@@ -1,6 +1,8 @@
 """The sizing optimiser against known optima (closed forms, brute force)."""
 
 import math
+import os
+import signal
 from pathlib import Path
 
 import casadi as ca
@@ -285,3 +287,22 @@ def test_edge_level_where_the_weaker_designs_cannot_be_simulated():
 
     level = _edge_level(fits, target=0.99)
     assert 0.2 <= level <= 0.2 + 0.03125 / 2**8
+
+
+def test_ctrl_c_during_ipopt_stops_the_solve(monkeypatch):
+    """Ctrl-C while IPOPT iterates reaches the caller as KeyboardInterrupt.  CasADi stops
+    IPOPT on the signal with ``NonIpopt_Exception_Thrown`` and consumes the interrupt;
+    without :mod:`seatopt.interrupt` the driver took that for a failed solve and went on
+    (the three-axis solve finished 15 s after Ctrl-C).  The signal is sent from inside
+    IPOPT's own iteration callback, at its first call, so the test does not depend on
+    timing."""
+
+    def interrupt_now(self, arg):
+        os.kill(os.getpid(), signal.SIGINT)
+        return [0.0]
+
+    monkeypatch.setattr(_IterationCap, "eval", interrupt_now)
+    sizing = build_sizing(load_sizing(PROBLEMS / "min-peak-transport-80.toml"))
+    with pytest.raises(KeyboardInterrupt):
+        solve(sizing)
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
