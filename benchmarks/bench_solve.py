@@ -51,6 +51,18 @@ BUDGET_S = 900.0
 PROBLEMS = sorted(Path(__file__).resolve().parent.parent.glob("problems/min-*.toml"))
 
 
+class _Budget:
+    """DE's callback: stop once the run has used :data:`BUDGET_S` since ``t0``; ``hit``
+    says whether it did (a polish after the stop can run on past the budget)."""
+
+    def __init__(self, t0: float) -> None:
+        self.t0, self.hit = t0, False
+
+    def __call__(self, *_args) -> bool:
+        self.hit = self.hit or time.perf_counter() - self.t0 > BUDGET_S
+        return self.hit
+
+
 def _baseline(sizing, tol: float, target: float | None, seed: int = 1) -> dict:
     """DE on the exact simulator; ``target``: the objective whose +0.5 % DE's
     ``to_target`` figures are measured against (None: seatopt's answer is not
@@ -77,10 +89,7 @@ def _baseline(sizing, tol: float, target: float | None, seed: int = 1) -> dict:
         return objective if violation <= 0.0 else 1e3 * (1.0 + violation)
 
     t0 = time.perf_counter()
-
-    def out_of_time(*_args) -> bool:
-        return time.perf_counter() - t0 > BUDGET_S
-
+    out_of_time = _Budget(t0)
     res = differential_evolution(
         cost,
         [(0.0, 1.0)] * len(free),
@@ -97,7 +106,7 @@ def _baseline(sizing, tol: float, target: float | None, seed: int = 1) -> dict:
         "simulations": calls,
         "feasible": bool(res.fun < 1e3),
         # Stopped by the budget, not converged: its time is a lower bound of DE's.
-        "budget_exhausted": out_of_time(),
+        "budget_exhausted": out_of_time.hit,
         "to_target": reached,
     }
 
@@ -129,11 +138,13 @@ def _baseline_literal(sizing, target: float | None, seed: int = 1) -> dict:
         return cache[key]
 
     t0 = time.perf_counter()
+    out_of_time = _Budget(t0)  # the polish that follows a stop is not bounded by it
     res = differential_evolution(
         lambda s: run(s)[0],
         [(0.0, 1.0)] * len(free),
         seed=seed,
         constraints=NonlinearConstraint(lambda s: run(s)[1], -np.inf, 0.0),
+        callback=out_of_time,
     )
     violation = run(res.x)[1]
     return {
@@ -144,7 +155,7 @@ def _baseline_literal(sizing, target: float | None, seed: int = 1) -> dict:
         "time_s": time.perf_counter() - t0,
         "simulations": len(cache),
         "feasible": bool(violation <= 0.0),
-        "budget_exhausted": False,
+        "budget_exhausted": out_of_time.hit,
         "to_target": reached,
     }
 

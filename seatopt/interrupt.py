@@ -5,8 +5,8 @@ CasADi checks Python's signals while IPOPT iterates and, on Ctrl-C, stops the so
 KeyboardInterrupt: the driver then took the interrupted solve for a failed one and went
 on to its next start (measured: ``seatopt solve`` of the three-axis seat, interrupted
 during an IPOPT solve, finished 15 s later with status 0, and a sweep's in-process points
-could not be stopped).  :func:`watching` records the signal so the caller can raise it
-again once CasADi has returned.
+could not be stopped).  :func:`watching` records the signal and raises it again once
+CasADi has returned.
 """
 
 from __future__ import annotations
@@ -18,44 +18,41 @@ from contextlib import contextmanager
 
 
 class Watch:
-    """Whether SIGINT arrived while :func:`watching` was active."""
+    """What SIGINT raised while :func:`watching` was active (None: it did not arrive)."""
 
     def __init__(self) -> None:
-        self.hit = False
-
-    def check(self) -> None:
-        """Raise KeyboardInterrupt if the signal arrived."""
-        if self.hit:
-            raise KeyboardInterrupt
+        self.raised: BaseException | None = None
 
 
 @contextmanager
 def watching() -> Iterator[Watch]:
-    """Record SIGINT for the duration of the block, then let it act as before.
+    """Record SIGINT for the duration of the block and raise it again at its end.
 
     The handler in place is kept and called (Python's default raises KeyboardInterrupt,
-    which CasADi catches); an ignored SIGINT (a sweep's worker processes) stays ignored
-    and is not recorded.  Off the main thread, where handlers cannot be set, nothing is
-    recorded.
+    which CasADi catches); whatever it raises is recorded and raised again when the block
+    ends, even where the block itself raises (an interrupted solve that CasADi reports as
+    an error is an interruption, not a failed point).  A handler that raises nothing (a
+    host's graceful-shutdown flag) is left to act as before.  An ignored SIGINT (a
+    sweep's worker processes) or the default action (the process ends) is left in place.
+    Off the main thread, where handlers cannot be set, nothing is recorded.
     """
     watch = Watch()
-    if threading.current_thread() is not threading.main_thread():
-        yield watch
-        return
     previous = signal.getsignal(signal.SIGINT)
-    if previous in (signal.SIG_IGN, None):
+    if threading.current_thread() is not threading.main_thread() or not callable(previous):
         yield watch
         return
 
     def handler(signum, frame):
-        watch.hit = True
-        if callable(previous):
+        try:
             previous(signum, frame)
-        else:  # SIG_DFL: what Python does by default
-            raise KeyboardInterrupt
+        except BaseException as exc:
+            watch.raised = exc
+            raise
 
     signal.signal(signal.SIGINT, handler)
     try:
         yield watch
     finally:
         signal.signal(signal.SIGINT, previous)
+        if watch.raised is not None:
+            raise watch.raised

@@ -79,7 +79,7 @@ from typing import Any
 import numpy as np
 
 from .problem import ProblemError, SizingProblem, build_sizing, load_sizing
-from .solve import Sizing, solve
+from .solve import FEASIBLE, Sizing, solve
 from .units import G0, UnitError, parse
 
 __all__ = [
@@ -843,7 +843,11 @@ def _rank(spec: FrontSpec, p: dict) -> tuple:
     if p["status"] == "optimal":
         return (0, 0.0, _objective(spec, p))
     violation = p.get("record", {}).get("violation")
-    return (1, math.inf if violation is None else violation, _objective(spec, p))
+    if violation is None:
+        violation = math.inf
+    elif violation <= FEASIBLE:  # rounding: the objective decides
+        violation = 0.0
+    return (1, violation, _objective(spec, p))
 
 
 def _finish(fut, sizing: Sizing, spec: FrontSpec, i: int | None, warm: int | None) -> dict:

@@ -406,8 +406,14 @@ def _axis_mass(problem: Sizing, axis: Axis, values: dict):
     return problem.mass_model.axis_mass(seat, capacity)
 
 
+# A design whose exact violation (relative, see _violation) is at most this is feasible:
+# room for rounding in the exact figures, far below what verification tells apart.
+FEASIBLE = 1e-9
+
+
 def _violation(problem: Sizing, exact: list[_Exact]) -> float:
-    """Largest relative violation of the exact constraints (0 when all hold)."""
+    """Largest relative violation of the exact constraints (0 when all hold; feasible up
+    to :data:`FEASIBLE`)."""
     worst = 0.0
     for case, e in zip(problem.load_cases, exact, strict=True):
         axis = problem.axis(case.axis)
@@ -516,6 +522,8 @@ class _IterationCap(ca.Callback):
         self.construct("iteration_cap", {})
 
     def arm(self, limit: int | None) -> None:
+        if limit is not None and limit % self.STEP:
+            raise ValueError(f"iteration cap {limit} is not a multiple of {self.STEP}")
         # IPOPT calls back at iterations 0, STEP, 2 STEP, ...: count is the iteration.
         self.limit, self.count = limit, -self.STEP
 
@@ -817,9 +825,8 @@ class _NLP:
         given (else at the solver's own limit): (w, stats)."""
         solver = self._solver(kind)
         self._cap.arm(cap)
-        with interrupt.watching() as ctrl_c:
+        with interrupt.watching():  # IPOPT stopped on Ctrl-C is not a failed solve
             sol = solver(x0=w0, lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg, p=eps)
-        ctrl_c.check()  # IPOPT stopped on Ctrl-C: not a failed solve (see seatopt.interrupt)
         stats = dict(solver.stats())
         stats["lam_g"] = np.array(sol["lam_g"]).ravel()
         stats["f"] = float(sol["f"])
@@ -896,7 +903,7 @@ def _screen(problem: Sizing, free: list[_Free], sweep: int):
     levels = [0.1, 0.5, 0.9] if n <= 3 else [0.25, 0.75]
     rows = [_exact_row(problem, free, np.array(s), sweep) for s in product(levels, repeat=n)]
     rows = [r for r in rows if r is not None]
-    rows.sort(key=lambda r: (r[0] > 1e-9, r[0] if r[0] > 1e-9 else r[1]))
+    rows.sort(key=lambda r: (r[0] > FEASIBLE, r[0] if r[0] > FEASIBLE else r[1]))
     return rows
 
 
@@ -1013,7 +1020,7 @@ def _edge_profile(problem: Sizing, free: list[_Free], sweep: int) -> list:
     top, rest = rows[:1], rows[1:]
     if top and not np.all(top[0][2][others] == 1.0):
         top, rest = [], rows  # the top design could not be simulated or sized
-    rest.sort(key=lambda r: (r[0] > 1e-9, r[0] if r[0] > 1e-9 else r[1]))
+    rest.sort(key=lambda r: (r[0] > FEASIBLE, r[0] if r[0] > FEASIBLE else r[1]))
     return top + rest
 
 
@@ -1119,7 +1126,7 @@ def solve(
         first = _exact_row(problem, free, _scaled(free, start), sweep_start)
     # A feasible start with no further starts to screen for needs no edge profile (about
     # 30 exact runs, a third of a warm Pareto point's time).
-    lone = first is not None and first[0] <= 1e-9 and starts <= 1
+    lone = first is not None and first[0] <= FEASIBLE and starts <= 1
     edge = [] if lone else _edge_profile(problem, free, sweep_start)
     if first is None and edge:
         first = edge.pop(_first_edge(free, edge))
@@ -1130,7 +1137,7 @@ def solve(
         if not screened:
             return _failed(problem, "no design in the box could be simulated", t_start)
         first = screened.pop(0)
-    if first[0] > 1e-9 and any(a.peak_limit is not None for a in problem.axes):
+    if first[0] > FEASIBLE and any(a.peak_limit is not None for a in problem.axes):
         # Not even the best screened design holds: before any NLP, ask the physical limit
         # (two LPs per load case) whether any seat at all could meet the tolerances.
         diagnosis = _diagnosis(problem, first[3])
@@ -1141,7 +1148,7 @@ def solve(
     if best is None or best["stats"]["return_status"] not in _CONVERGED:
         # IPOPT's warm start failed: before the costly cold continuation, ask the physical
         # limit (two LPs) whether any seat at all could meet the tolerances.
-        if best is not None and best["violation"] > 1e-9:
+        if best is not None and best["violation"] > FEASIBLE:
             diagnosis = _diagnosis(problem, best["exact"])
             if diagnosis["no_seat_can"]:
                 return _result(problem, free, best, t_start, 1, diagnosis)
@@ -1150,7 +1157,7 @@ def solve(
             best = cold
         elif (
             cold is not None
-            and best["violation"] > 1e-9
+            and best["violation"] > FEASIBLE
             and cold["stats"]["return_status"] == "Infeasible_Problem_Detected"
         ):
             # The warm run ended nearer feasibility without a verdict (at its iteration
@@ -1161,7 +1168,7 @@ def solve(
     tried = [first[2]] + ([] if best is None else [best["s"]])
     probes = 0
     for violation, objective0, s0, exact0 in screened:
-        if probes >= starts - 1 or violation > 1e-9:
+        if probes >= starts - 1 or violation > FEASIBLE:
             break  # an infeasible coarse design is no start worth a probe
         if min(np.max(np.abs(s0 - t)) for t in tried) < _NEAR:
             continue  # the same basin as a start already tried
@@ -1228,7 +1235,8 @@ def _first_edge(free: list[_Free], edge: list) -> int:
     of the soft stage's frequency) ran its warm solve to the 200-iteration cap, 4.3 s
     against 1.6 s from the top, which reaches the same 12.166 g; its designs of zero
     preload fit with room to spare (not edge designs) and, taken first, ended 0.02 %
-    worse.
+    worse.  With three or more non-force parameters (levels 1.0 and 0.4) every design
+    but the top has one on the softest level: the top is always the first start.
     """
     top = edge[0]
     others = np.array([f.name not in _FORCES for f in free])
@@ -1236,9 +1244,11 @@ def _first_edge(free: list[_Free], edge: list) -> int:
 
     def eligible(row) -> bool:  # feasible, on the edge (not the weakest seat), not softest
         s = row[2]
-        return row[0] <= 1e-9 and bool(np.all(s[~others] > 0.0) and np.all(s[others] > softest))
+        return row[0] <= FEASIBLE and bool(
+            np.all(s[~others] > 0.0) and np.all(s[others] > softest)
+        )
 
-    if top[0] > 1e-9:
+    if top[0] > FEASIBLE:
         return 0
     k = min(range(len(edge)), key=lambda i: (not eligible(edge[i]), edge[i][1]))
     far = eligible(edge[k]) and edge[k][1] < top[1] * (1.0 - _FAR_BETTER)
@@ -1250,9 +1260,11 @@ _FAR_BETTER = 0.05
 
 def _left_the_start(first, best: dict | None) -> bool:
     """Whether a feasible start's exact objective beats the solve's best answer."""
-    if first is None or first[0] > 1e-9:
+    if first is None or first[0] > FEASIBLE:
         return False
-    return best is None or best["violation"] > 1e-9 or best["objective"] > first[1] * (1 + 1e-6)
+    return (
+        best is None or best["violation"] > FEASIBLE or best["objective"] > first[1] * (1 + 1e-6)
+    )
 
 
 def _promising(probe: dict) -> bool:
@@ -1598,7 +1610,7 @@ def _better(a, b) -> bool:
 
     def key(c):
         converged = c["stats"]["return_status"] in _CONVERGED
-        infeasible = c["violation"] > 1e-9
+        infeasible = c["violation"] > FEASIBLE
         return (c["verified"], converged, not infeasible, -c["violation"] or -c["objective"])
 
     return key(a) > key(b)
@@ -1607,7 +1619,7 @@ def _better(a, b) -> bool:
 def _agrees(problem: Sizing, cand) -> bool:
     """Exact and NLP figures within 0.5 % in peak and 1 mm in stroke on every load case,
     all constraints met (a maximum over all cases would let one case hide another's)."""
-    if cand["violation"] > 1e-9 or cand["stats"]["return_status"] not in _CONVERGED:
+    if cand["violation"] > FEASIBLE or cand["stats"]["return_status"] not in _CONVERGED:
         return False
     return _figures_agree(cand)
 
@@ -1689,7 +1701,7 @@ def _result(
 ) -> SizingResult:
     exact, values = cand["exact"], cand["values"]
     status = "optimal" if cand["verified"] else "unverified"
-    if cand["violation"] > 1e-9:
+    if cand["violation"] > FEASIBLE:
         diagnosis = diagnosis or _diagnosis(problem, exact)
         ipopt_says = cand["stats"]["return_status"] in _INFEASIBLE
         ipopt_says = ipopt_says or cand.get("infeasible_detected", False)

@@ -417,7 +417,8 @@ def test_design_chart_point_is_the_reports_28_g_seat():
 def test_keep_better_ranks_unverified_solves_by_their_violation():
     """Of two solves of one point: a verified one wins by objective; of two unverified
     ones, the smaller exact violation wins whatever the objective (a smaller violation is
-    nearer a design that holds), then the objective; an unknown violation (a record of
+    nearer a design that holds), then the objective (violations within the solver's
+    feasibility tolerance count as none); an unknown violation (a record of
     an older version) loses to a known one; a solve with no design never wins."""
     spec = pareto.FrontSpec("stroke", "mass", "mass", "stroke", ("longitudinal",), (0.3,))
 
@@ -431,6 +432,8 @@ def test_keep_better_ranks_unverified_solves_by_their_violation():
     assert kept(pt("unverified", 7.865, 2e-3), pt("unverified", 7.660, 1e-3))
     assert not kept(pt("unverified", 7.660, 1e-3), pt("unverified", 7.865, 2e-3))
     assert kept(pt("unverified", 7.865, 0.0), pt("unverified", 7.660, 0.0))
+    # under the solver's feasibility tolerance a violation is rounding: the objective decides
+    assert kept(pt("unverified", 7.865, 0.0), pt("unverified", 7.660, 1e-12))
     assert kept(pt("unverified", 7.0), pt("unverified", 7.9, 5e-2))
     assert kept(pt("unverified", 7.0, 0.0), pt("optimal", 7.9))
     assert not kept(pt("optimal", 7.0), pt("optimal", 7.9))

@@ -181,3 +181,20 @@ def test_cli_solve_shipped_problem(tmp_path, capsys):
     limit = bounds.peak_bound(pulses.table_i("transport", 80), "12 in", dt=5e-4, scheme="relaxed")
     assert out["objective"]["value"] >= limit.peak_g
     assert (tmp_path / "result.json").exists() and (tmp_path / "time-history-1.png").exists()
+
+
+def test_cli_solve_interrupted_exits_130(tmp_path, capsys, monkeypatch):
+    """Ctrl-C (KeyboardInterrupt out of the solve, see seatopt.interrupt) ends `seatopt
+    solve` with the shell's status for SIGINT, 128 + 2, a one-line message and no
+    traceback; a single solve has nothing finished to write."""
+    import seatopt.solve
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(seatopt.solve, "solve", interrupted)
+    out = tmp_path / "out"
+    code = main(["solve", "problems/min-peak-transport-80.toml", "--out", str(out)])
+    assert code == 130
+    assert capsys.readouterr().err.strip() == "seatopt: interrupted"
+    assert not out.exists()

@@ -270,6 +270,22 @@ def test_first_edge_takes_a_far_better_edge_design():
     assert _first_edge(free, [(1e-3, *three_axis[0][1:]), *three_axis[1:]]) == 0
 
 
+def test_first_edge_softest_level_with_two_shape_parameters():
+    """With two non-force parameters the profile's levels are (1.0, 0.5, 0.1): the
+    softest is 0.1, not the single parameter's 0.05.  Synthetic rows, s = [force,
+    frequency, plateau]: a design 20 % better with its frequency at 0.1 hugs that bound
+    and is not eligible (row 0); one 10 % better at (0.5, 0.5) is (row 2)."""
+    free = [
+        _Free("a", "strength", Var(1.0, 2.0)),
+        _Free("a", "natural_frequency", Var(1.0, 10.0)),
+        _Free("a", "plateau", Var(1.0, 2.0)),
+    ]
+    rows = _rows([10.0, 8.0], [[0.3, 1.0, 1.0], [0.3, 0.1, 1.0]])
+    assert _first_edge(free, rows) == 0
+    rows += _rows([9.0], [[0.3, 0.5, 0.5]])
+    assert _first_edge(free, rows) == 2
+
+
 def test_edge_level_where_the_weaker_designs_cannot_be_simulated():
     """Below level 0.2 no design can be simulated (``fits`` gives None, as for a corner
     where the break lies inside the elastic range); above it the margin is 0.1/level,
@@ -289,6 +305,7 @@ def test_edge_level_where_the_weaker_designs_cannot_be_simulated():
     assert 0.2 <= level <= 0.2 + 0.03125 / 2**8
 
 
+@pytest.mark.usefixtures("default_sigint")
 def test_ctrl_c_during_ipopt_stops_the_solve(monkeypatch):
     """Ctrl-C while IPOPT iterates reaches the caller as KeyboardInterrupt.  CasADi stops
     IPOPT on the signal with ``NonIpopt_Exception_Thrown`` and consumes the interrupt;
