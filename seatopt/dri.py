@@ -17,7 +17,6 @@ reads, so an occupant at rest has DRI 1, the spine compressed by the body's own 
 from __future__ import annotations
 
 import numpy as np
-from scipy.signal import cont2discrete, lfilter, ss2tf
 
 from .units import G0
 
@@ -62,6 +61,11 @@ def spine_response(
     n = max(int(np.ceil((t[-1] - t[0]) / dt)), 1)
     t_u = np.linspace(t[0], t[-1], n + 1)
     u = np.interp(t_u, t, a)
+    # Imported here: scipy.signal is a quarter of the solver's import time (0.37 of 1.35 s,
+    # paid by every command and by the fork server of a sweep's workers), and only a
+    # vertical axis's DRI needs it.
+    from scipy.signal import lfilter
+
     delta, rate = (lfilter(b, den, u) for b, den in _filters(t_u[1] - t_u[0]))
     return t_u, delta, rate
 
@@ -70,6 +74,8 @@ def _filters(h: float) -> list[tuple[np.ndarray, np.ndarray]]:
     """The first-order-hold (ramp-invariant) discretisation of the spine model at step h,
     as one IIR filter per output (δ, δ′): exact at the steps for piecewise-linear input,
     run at C speed by :func:`scipy.signal.lfilter` from rest."""
+    from scipy.signal import cont2discrete, ss2tf  # see spine_response
+
     a = np.array([[0.0, 1.0], [-(OMEGA**2), -2.0 * ZETA * OMEGA]])
     system = (a, np.array([[0.0], [1.0]]), np.eye(2), np.zeros((2, 1)))
     a_d, b_d, c_d, d_d, _ = cont2discrete(system, h, "foh")

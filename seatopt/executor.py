@@ -367,7 +367,8 @@ def _worker_init() -> None:
 
 
 # The modules a worker needs for a sizing point or a Monte Carlo sample: numpy, scipy and
-# CasADi with them (about 2 s to import, paid once by the fork server, not per worker).
+# CasADi with them (1-2 s to import by the machine's state, paid once by the fork server,
+# not per worker).
 _PRELOAD = ("seatopt.solve", "seatopt.pareto", "seatopt.robust")
 
 
@@ -427,7 +428,7 @@ class Executor:
             self._client = _dask_client(dask)
         elif workers > 1:
             self._pool = _process_pool(workers, preload)
-            # The fork server's imports take about 2 s of one core: started in the
+            # The fork server's imports take 1-2 s of one core: started in the
             # background, so that the caller can meanwhile work in this process.
             self._starter = threading.Thread(
                 target=_start_workers, args=(self._pool, workers), daemon=True
