@@ -4,9 +4,13 @@ The target (issue 6): the front in under 30 s with 2 workers, and at least 1.7 t
 faster with 2 workers than with 1, measured in the same run.  The problem is the shipped
 least-peak problem (Table I transport 80 ft/s, elastic–plastic seat), the front peak g
 against stroke, 30 stroke limits over the default range (0.5 to 1.5 times its 1 ft).
-Also measured: the same front with every point solved cold (no warm starts), with 2
-workers, and how far apart the fronts are (largest difference in peak g at the same
-stroke limit).  Wall times include starting the worker processes.
+The default front warm-starts each point from a neighbour and then checks it from cold
+(:mod:`seatopt.pareto`).  Also measured, with 2 workers: the same front without the cold
+checks (``check=False``), and with every point solved cold once (no warm starts); and how
+the fronts differ point by point (peak g at the same stroke limit: the largest absolute
+difference, and the signed extremes of another front minus the default one, so that a
+positive figure is a point where the default front is lower).  Wall times include
+starting the worker processes.
 
 Prints one JSON object.  Run: ``.venv/bin/python benchmarks/bench_pareto.py [--points N]``.
 """
@@ -27,17 +31,27 @@ from seatopt.problem import build_sizing, load_sizing
 PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "min-peak-transport-80.toml"
 
 
-def _run(sizing, spec, workers: int, warm: bool, starts: int, sweep: int) -> dict:
+def _run(
+    sizing, spec, workers: int, warm: bool, starts: int, sweep: int, check: bool = True
+) -> dict:
     t0 = time.perf_counter()
     with Executor(workers=workers) as ex:
         front = pareto.pareto(
-            sizing, spec, executor=ex, starts=starts, sweep=sweep, warm=warm, label=""
+            sizing,
+            spec,
+            executor=ex,
+            starts=starts,
+            sweep=sweep,
+            warm=warm,
+            check=check,
+            label="",
         )
     wall = time.perf_counter() - t0  # pool start-up included: it is part of the user's wait
     times = [p["record"]["solve_time_s"] for p in front.points if "record" in p]
     return {
         "workers": workers,
         "warm": warm,
+        "check": warm and check,
         "wall_s": wall,
         "counts": front.counts(),
         "solve_time_sum_s": sum(times),
@@ -58,14 +72,20 @@ def main() -> int:
         _run(sizing, spec, 1, True, opts.starts, opts.sweep),
         _run(sizing, spec, 2, True, opts.starts, opts.sweep),
         _run(sizing, spec, 2, False, opts.starts, opts.sweep),
+        _run(sizing, spec, 2, True, opts.starts, opts.sweep, check=False),
     ]
-    serial, parallel, cold = runs
+    serial, parallel, cold, unchecked = runs
+
+    def diffs(a, b):
+        return [u - v for u, v in zip(a["peak_g"], b["peak_g"], strict=True) if None not in (u, v)]
 
     def gap(a, b):
-        pairs = [
-            (u, v) for u, v in zip(a["peak_g"], b["peak_g"], strict=True) if None not in (u, v)
-        ]
-        return max(abs(u - v) for u, v in pairs) if pairs else None
+        d = diffs(a, b)
+        return max(abs(x) for x in d) if d else None
+
+    def extremes(other):
+        d = diffs(other, parallel)
+        return {"min": min(d), "max": max(d)} if d else None
 
     out = {
         "benchmark": "pareto front, 30 points, single load case",
@@ -80,7 +100,10 @@ def main() -> int:
         "meets_speedup_target": serial["wall_s"] / parallel["wall_s"] >= 1.7,
         "max_peak_difference_g_1_vs_2_workers": gap(serial, parallel),
         "max_peak_difference_g_warm_vs_cold": gap(parallel, cold),
+        "peak_g_cold_minus_default": extremes(cold),
+        "peak_g_unchecked_minus_default": extremes(unchecked),
         "cold_over_warm_wall": cold["wall_s"] / parallel["wall_s"],
+        "unchecked_over_warm_wall": unchecked["wall_s"] / parallel["wall_s"],
     }
     print(json.dumps(out, indent=2))
     return 0

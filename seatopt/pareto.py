@@ -43,6 +43,15 @@ it started from that very design, kept under ``start_design``: the solve is
 deterministic) and the better of the two is kept (the attempt is recorded under
 ``repair``).
 
+A warm-started point follows its neighbour's basin, which need not be the best one at
+its own limit.  Once every point is started, each point first solved from a neighbour is
+solved once more cold, with all the problem's starts, and the better of the two is kept
+(noted under ``check``; ``check=False`` skips this); the repairs above wait for the
+checks.  Measured on the 14 shipped fronts of 8 points (session 7): the cold solve was
+better by more than 0.1 % at 15 of the 112 points (0.14-3.9 %; transport 50 ft/s by
+0.65-1.12 % at four points, the three-axis seat by 3.9 % at 11.1 in) and worse at 5, by
+up to 0.3 %.
+
 Marks
 -----
 No point is dropped.  Each carries a ``mark``:
@@ -613,6 +622,7 @@ def pareto(
     starts: int = 3,
     warm_starts: int = 1,
     warm: bool = True,
+    check: bool = True,
     sweep: int = 21,
     optimum: bool = False,
     title: str = "",
@@ -639,6 +649,9 @@ def pareto(
         worse than one below it (default); False solves every point cold, once.
     warm_starts : int
         Starts of a warm-started point (the neighbour's design is the first).
+    check : bool
+        Solve each warm-started point once more from cold, with ``starts`` starts, and
+        keep the better (default; see the module docstring).
     sweep : int
         The solver's sweep of secondary timings.
     optimum : bool
@@ -669,7 +682,9 @@ def pareto(
         opt = None
     own = executor is None
     ex = Executor() if own else executor
-    run = _Sweep(ex, sizing, spec, starts, warm_starts, sweep, warm, points, optimum=opt)
+    run = _Sweep(
+        ex, sizing, spec, starts, warm_starts, sweep, warm, points, check=check, optimum=opt
+    )
     front = Front(spec, title=title, source=source, workers=repr(ex), resumed=resumed)
     todo = n - len(points) + (1 if optimum and opt is None else 0)
     try:
@@ -724,7 +739,8 @@ class _Sweep:
     """The state of one front's sweep (see :func:`pareto`).
 
     A running task is (index, start_from, kind): ``"point"`` (a point's solve), ``"quick"``
-    (a cold point's single-start companion, see :meth:`fill`) or ``"repair"``; ``designs``
+    (a cold point's single-start companion, see :meth:`fill`), ``"check"`` (a warm
+    point solved again from cold) or ``"repair"``; ``designs``
     holds the start design of each running task.
     """
 
@@ -736,6 +752,7 @@ class _Sweep:
     sweep: int
     warm: bool
     points: dict[int, dict] = field(default_factory=dict)
+    check: bool = True  # solve each warm-started point once more from cold
     running: dict[Any, tuple[int | None, int | str | None, str]] = field(default_factory=dict)
     designs: dict[Any, dict | None] = field(default_factory=dict)
     optimum: dict | None = None  # the shipped problem's optimum, once solved
@@ -747,7 +764,7 @@ class _Sweep:
         problem = self.sizing if i is None else variant(self.sizing, spec, spec.limits[i])
         source = self.optimum if start_from == OPTIMUM else self.points.get(start_from)
         start = None if start_from is None else source["record"]["design"]
-        starts = self.starts if start is None and kind == "point" else self.warm_starts
+        starts = self.starts if start is None and kind != "quick" else self.warm_starts
         fut = (ex or self.ex).submit(solve_point, problem, starts, self.sweep, start)
         self.running[fut] = (i, start_from, kind)
         self.designs[fut] = start
@@ -794,12 +811,30 @@ class _Sweep:
                     bar.total += 1
                 continue
             if len(started) < n or not self.warm:
-                return  # repairs wait until every point has been started
+                return  # checks and repairs wait until every point has been started
+            checks = self._checks(busy)
+            if checks:
+                self.submit(checks[0], None, "check")
+                bar.total += 1
+                continue
+            if any(kind == "check" for _, _, kind in self.running.values()):
+                return  # a repair starts from a neighbour's final design
             fixes = _repairs(self.spec, self.points, busy, self.optimum, self.sizing.g)
             if not fixes:
                 return
             self.submit(*fixes[0], "repair")
             bar.total += 1
+
+    def _checks(self, busy: set[int]) -> list[int]:
+        """The points to solve once more from cold: first solved from a neighbour's
+        design (not cold, not yet checked) and not being solved."""
+        if not self.check:
+            return []
+        return [
+            i
+            for i, p in sorted(self.points.items())
+            if p.get("warm_start_from") is not None and "check" not in p and i not in busy
+        ]
 
     def finish(self, fut) -> tuple[str, dict, int | None]:
         """Collect a finished future: (checkpoint key, point, index or None)."""
@@ -812,6 +847,8 @@ class _Sweep:
         twin = any(j == i for j, _, _ in self.running.values())
         if kind == "repair":
             point = _keep_better(self.spec, self.points[i], point, "repair", start_from)
+        elif kind == "check":
+            point = _keep_better(self.spec, self.points[i], point, "check", None, _CHECK_GAIN)
         elif i in self.points:  # the other of a cold point's two solves came first
             point = _keep_better(self.spec, self.points[i], point, "seed", None)
         if twin:
@@ -822,14 +859,31 @@ class _Sweep:
         return self.spec.key(i), point, i
 
 
-def _keep_better(spec: FrontSpec, old: dict, new: dict, note: str, start_from) -> dict:
-    """The better of two solves of one point (:func:`_rank`), with the attempt noted
-    under ``note``: from where, its objective, whether it was kept."""
-    better = _rank(spec, new) < _rank(spec, old)
-    kept = dict(new if better else old)
+# A cold check replaces a point only if it is better by more than this (relative): the
+# two solves of a point in the same basin differ by round-off, which should not change
+# where the table says the point came from.
+_CHECK_GAIN = 1e-6
+
+
+def _keep_better(
+    spec: FrontSpec, old: dict, new: dict, note: str, start_from, gain: float = 0.0
+) -> dict:
+    """The better of two solves of one point (:func:`_rank`; of two verified ones the
+    new must be lower by more than ``gain``, relative), with the attempt noted under
+    ``note``: from where, its objective, whether it was kept."""
+    r_new, r_old = _rank(spec, new), _rank(spec, old)
+    if r_new[:2] == r_old[:2] == (0, 0.0):
+        better = r_new[2] < r_old[2] - gain * abs(r_old[2])
+    else:
+        better = r_new < r_old
+    # The notes of earlier attempts stay: each kind is made at most once a point.
+    kept = {**{k: old[k] for k in _NOTES if k in old}, **(new if better else old)}
     tried = _objective(spec, new) if new["x"] is not None else None
     kept[note] = {"from": start_from, "objective": tried, "kept": bool(better)}
     return kept
+
+
+_NOTES = ("seed", "check", "repair")
 
 
 def _rank(spec: FrontSpec, p: dict) -> tuple:
@@ -1234,6 +1288,7 @@ def _cmd_pareto(args: argparse.Namespace) -> int:
             sweep=problem.options.sweep,
             optimum=not args.no_optimum,
             warm=not args.cold,
+            check=not args.no_check,
             title=problem.title,
             source=str(args.problem),
         )
@@ -1297,6 +1352,12 @@ def register(subparsers: Any) -> None:
     p.add_argument("--no-limit", action="store_true", help="do not draw the physical limit")
     p.add_argument(
         "--cold", action="store_true", help="solve every point from cold (no warm starts)"
+    )
+    p.add_argument(
+        "--no-check",
+        action="store_true",
+        help="do not solve the warm-started points once more from cold (faster, but a point "
+        "may stay in its neighbour's worse basin)",
     )
     add_arguments(p)
     p.set_defaults(func=_cmd_pareto)

@@ -492,8 +492,9 @@ def _front_blocks(front, png: bytes, limit: dict | None, design: list) -> list[B
     text = (
         f"{len(front.points)} points ({counts}) by the epsilon-constraint method: minimum "
         f"{spec.objective} for each limit on {spec.swept}, each point started from the "
-        "design of a verified point with a tighter limit (a feasible start) and verified by "
-        f"the exact simulator; {front.wall_s:.0f} s wall on {front.workers}. Data: "
+        "design of a verified point with a tighter limit (a feasible start), solved once "
+        "more from cold (the better kept: 'cold' in the table) and verified by the exact "
+        f"simulator; {front.wall_s:.0f} s wall on {front.workers}. Data: "
         "`pareto.csv`, `pareto.json` (with the designs). The star is the problem's own "
         "optimum."
     )

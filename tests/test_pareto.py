@@ -85,11 +85,14 @@ def test_front_of_a_velocity_step_matches_the_closed_form():
 @pytest.mark.slow
 def test_warm_started_front_of_a_velocity_step_matches_the_closed_form():
     """The same front warm-started (the default): four limits, one worker, each point after
-    the first from its lower neighbour, on the closed-form curve at its limit."""
+    the first from its lower neighbour, then checked from cold (the better kept), on the
+    closed-form curve at its limit."""
     sizing = _step_problem()
     spec = pareto.front_spec(sizing, "stroke", "peak_g", 4, 0.12, 0.36)
     front = pareto.pareto(sizing, spec, starts=3, sweep=21)
-    assert [p["warm_start_from"] for p in front.points] == [None, 0, 1, 2]
+    assert "check" not in front.points[0]
+    for i, p in enumerate(front.points[1:], start=1):
+        assert p["warm_start_from"] == (None if p["check"]["kept"] else i - 1)
     _check_closed_form(front)
 
 
@@ -255,7 +258,8 @@ def test_ctrl_c_keeps_points_done_and_resume_finishes(tmp_path, monkeypatch):
     calls.clear()
     second = pareto.pareto(sizing, spec, checkpoint=ck, resume=True)
     assert not second.interrupted and second.resumed == 1
-    assert len(calls) == 4  # the error point again, and the three never started
+    # the error point again, the three never started, then a cold check of those four
+    assert len(calls) == 4 + 4
     assert [p["mark"] for p in second.points] == ["front"] * 5
 
 
@@ -439,3 +443,57 @@ def test_keep_better_ranks_unverified_solves_by_their_violation():
     assert not kept(pt("optimal", 7.0), pt("optimal", 7.9))
     assert not kept(pt("optimal", 7.9), pt("unverified", 7.0, 0.0))
     assert not kept(pt("unverified", 7.9, 1.0), {"status": "error", "x": None, "y": None})
+
+
+def test_each_warm_point_is_checked_from_cold_and_the_better_kept(monkeypatch):
+    """Fake solves of the closed-form front, except that a cold solve of point 2 finds a
+    basin 1 % lower and a cold solve of point 1 one 1 % higher.  After the wave, each
+    warm-started point (1-3) is solved once more from cold with all the starts: point 2
+    keeps the cold answer (its start now "cold"), points 1 and 3 their warm ones; point
+    0, cold already, is solved once.  With ``check=False`` no point is solved twice."""
+    sizing = _step_problem()
+    spec = pareto.front_spec(sizing, "stroke", "peak_g", 4, 0.12, 0.36)
+    calls = []
+
+    def fake(point, starts, sweep, start=None):
+        i = spec.limits.index(point.axes[0].stroke_limit)
+        calls.append((i, start is None, starts))
+        record = _fake_record(point)
+        factor = {(1, True): 1.01, (2, True): 0.99}.get((i, start is None), 1.0)
+        record["objective"]["value"] *= factor
+        record["load_cases"][0]["peak_g"] *= factor
+        return record
+
+    monkeypatch.setattr(pareto, "solve_point", fake)
+    front = pareto.pareto(sizing, spec, starts=3, sweep=21)
+    assert sorted(calls) == sorted(
+        [(0, True, 3), (1, False, 1), (2, False, 1), (3, False, 1)]
+        + [(1, True, 3), (2, True, 3), (3, True, 3)]
+    )
+    p0, p1, p2, p3 = front.points
+    assert "check" not in p0
+    assert not p1["check"]["kept"] and p1["warm_start_from"] == 0
+    assert p2["check"]["kept"] and p2["warm_start_from"] is None
+    assert p2["y"] == pytest.approx(0.99 * _least_peak_g(spec.limits[2]), rel=1e-12)
+    assert not p3["check"]["kept"] and p3["warm_start_from"] == 2
+    calls.clear()
+    front = pareto.pareto(sizing, spec, starts=3, sweep=21, check=False)
+    assert len(calls) == 4 and not any("check" in p for p in front.points)
+
+
+def test_keep_better_needs_the_gain_and_keeps_earlier_notes():
+    """A check replaces a verified point only if lower by more than its gain (1e-6
+    relative: round-off between two solves of one basin); the notes of earlier attempts
+    (a repair) stay with whichever solve is kept."""
+    spec = pareto.FrontSpec("stroke", "mass", "mass", "stroke", ("longitudinal",), (0.3,))
+
+    def pt(mass, **notes):
+        return {"status": "optimal", "x": 0.3, "y": mass, "record": {}, **notes}
+
+    repair = {"from": 0, "objective": 7.2, "kept": False}
+    close = pareto._keep_better(
+        spec, pt(7.0, repair=repair), pt(7.0 * (1 - 1e-7)), "check", None, 1e-6
+    )
+    assert not close["check"]["kept"] and close["repair"] == repair
+    far = pareto._keep_better(spec, pt(7.0, repair=repair), pt(6.9), "check", None, 1e-6)
+    assert far["check"]["kept"] and far["y"] == 6.9 and far["repair"] == repair
