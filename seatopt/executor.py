@@ -364,6 +364,23 @@ def _worker_init() -> None:
     # Ctrl-C reaches every process of the terminal's process group: the parent handles it
     # (cancels what is pending, keeps what is done); a worker must not die mid-point.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    import multiprocessing
+
+    parent = multiprocessing.parent_process()
+    if parent is not None:
+        threading.Thread(target=_exit_with, args=(parent.sentinel,), daemon=True).start()
+
+
+def _exit_with(sentinel: int) -> None:
+    """End this worker when the process that started the pool has gone.  A parent killed
+    outright (SIGKILL, the OOM killer) shuts no pool down, and a worker waiting for its
+    next task never sees the queue close (every worker holds its write end too): measured,
+    the two workers and the fork server of a killed ``seatopt pareto`` were still there,
+    idle, a minute later."""
+    from multiprocessing.connection import wait
+
+    wait([sentinel])
+    os._exit(1)
 
 
 # The modules a worker needs for a sizing point or a Monte Carlo sample: numpy, scipy and

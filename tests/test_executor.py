@@ -414,3 +414,64 @@ def test_cli_option_errors(argv, message, capsys):
     with pytest.raises(SystemExit):
         _parser().parse_args(argv)
     assert message in capsys.readouterr().err
+
+
+def _state(pid: int) -> str | None:
+    """A process's state letter from /proc (None: gone)."""
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (FileNotFoundError, ProcessLookupError, IndexError):
+        return None
+
+
+def _children(pid: int) -> list[int]:
+    out = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            except (FileNotFoundError, ProcessLookupError):
+                continue
+            if int(fields[1]) == pid:
+                out.append(int(entry.name))
+    return out
+
+
+_KILLED_PARENT = """
+import sys, time
+from seatopt.executor import Executor
+if __name__ == "__main__":
+    ex = Executor(workers=2)
+    ex._starter.join(timeout=120)
+    print("up", flush=True)
+    time.sleep(600)
+"""
+
+
+@pytest.mark.skipif(not Path("/proc/self/stat").exists(), reason="needs Linux's /proc")
+def test_workers_end_when_their_parent_is_killed():
+    """SIGKILL of the process that started a pool (no shutdown runs): its workers, idle
+    on the task queue, end within seconds instead of staying forever (they did, and the
+    fork server with them).  The workers are the fork server's children."""
+    import subprocess
+    import sys
+    import time
+
+    proc = subprocess.Popen([sys.executable, "-c", _KILLED_PARENT], stdout=subprocess.PIPE)
+    try:
+        assert proc.stdout.readline().strip() == b"up"
+        servers = [
+            c
+            for c in _children(proc.pid)
+            if "forkserver" in Path(f"/proc/{c}/cmdline").read_text()
+        ]
+        workers = [w for s in servers for w in _children(s)]
+        assert len(workers) == 2
+    finally:
+        proc.kill()
+        proc.wait()
+    deadline = time.monotonic() + 30.0
+    left = workers + servers
+    while time.monotonic() < deadline and any(_state(p) not in (None, "Z") for p in left):
+        time.sleep(0.1)
+    assert [p for p in left if _state(p) not in (None, "Z")] == []
