@@ -388,8 +388,10 @@ class Front:
         One per ε, in ε order: ``index``, ``limit`` (ε, SI), ``status``, ``verified``,
         ``x``, ``y`` (SI, exact figures; None without a design), ``mark``,
         ``warm_start_from`` (the index of the neighbour it started from, or None), and
-        ``record`` (the solve's result) or ``error`` (its text).  Points not computed
-        (an interrupted run) are absent.
+        ``record`` (the solve's result) or ``error`` (its text); where further solves
+        were made, their notes ``seed``, ``check`` and ``repair`` (from where, objective,
+        kept), and ``solved_cold`` once a cold solve of the point is done.  Points not
+        computed (an interrupted run) are absent.
     optimum : dict or None
         The unmodified problem's optimum as a point (``index`` None), if asked for.
     title, source : str
@@ -405,6 +407,9 @@ class Front:
         Where it ran.
     resumed : int
         Points taken from a checkpoint.
+    warm, checked : bool
+        Whether the points were warm-started from neighbours, and whether those were
+        also solved from cold (see :func:`pareto`).
     """
 
     spec: FrontSpec
@@ -417,6 +422,8 @@ class Front:
     wall_s: float = 0.0
     workers: str = ""
     resumed: int = 0
+    warm: bool = True
+    checked: bool = True
 
     def to_json(self) -> dict:
         """JSON-ready summary: spec, points (with designs), optimum and run facts."""
@@ -437,6 +444,8 @@ class Front:
                 "wall_s": self.wall_s,
                 "workers": self.workers,
                 "resumed": self.resumed,
+                "warm": self.warm,
+                "checked": self.checked,
                 "counts": self.counts(),
                 "optimum": self.optimum,
                 "points": self.points,
@@ -685,7 +694,15 @@ def pareto(
     run = _Sweep(
         ex, sizing, spec, starts, warm_starts, sweep, warm, points, check=check, optimum=opt
     )
-    front = Front(spec, title=title, source=source, workers=repr(ex), resumed=resumed)
+    front = Front(
+        spec,
+        title=title,
+        source=source,
+        workers=repr(ex),
+        resumed=resumed,
+        warm=warm,
+        checked=warm and check,
+    )
     todo = n - len(points) + (1 if optimum and opt is None else 0)
     try:
         with Progress(todo, label) as bar:
@@ -817,8 +834,8 @@ class _Sweep:
                 self.submit(checks[0], None, "check")
                 bar.total += 1
                 continue
-            if any(kind == "check" for _, _, kind in self.running.values()):
-                return  # a repair starts from a neighbour's final design
+            if any(i is not None and kind != "repair" for i, _, kind in self.running.values()):
+                return  # a repair starts from a neighbour's final design: checks first
             fixes = _repairs(self.spec, self.points, busy, self.optimum, self.sizing.g)
             if not fixes:
                 return
@@ -833,7 +850,10 @@ class _Sweep:
         return [
             i
             for i, p in sorted(self.points.items())
-            if p.get("warm_start_from") is not None and "check" not in p and i not in busy
+            if p.get("warm_start_from") is not None
+            and "check" not in p
+            and not p.get("solved_cold")
+            and i not in busy
         ]
 
     def finish(self, fut) -> tuple[str, dict, int | None]:
@@ -841,6 +861,8 @@ class _Sweep:
         i, start_from, kind = self.running.pop(fut)
         point = _finish(fut, self.sizing, self.spec, i, start_from)
         point["start_design"] = self.designs.pop(fut, None)
+        if start_from is None and i is not None:
+            point["solved_cold"] = True  # a cold check of it would repeat this solve
         if i is None:
             self.optimum = point
             return f"{self.spec.x}|{self.spec.y}|optimum", point, None
@@ -883,7 +905,7 @@ def _keep_better(
     return kept
 
 
-_NOTES = ("seed", "check", "repair")
+_NOTES = ("seed", "check", "repair", "solved_cold")
 
 
 def _rank(spec: FrontSpec, p: dict) -> tuple:

@@ -489,11 +489,18 @@ def _front_blocks(front, png: bytes, limit: dict | None, design: list) -> list[B
         warm = "cold" if p["warm_start_from"] is None else f"from #{p['warm_start_from']}"
         rows.append((str(p["index"]), f"{lim:.4g}", x, y, p["mark"], warm))
     counts = ", ".join(f"{v} {k}" for k, v in front.counts().items())
+    if not front.warm:
+        how = "each point solved from cold"
+    else:
+        how = (
+            "each point started from the design of a verified point with a tighter limit "
+            "(a feasible start)"
+        )
+        if front.checked:
+            how += ", solved once more from cold (the better kept: 'cold' in the table)"
     text = (
         f"{len(front.points)} points ({counts}) by the epsilon-constraint method: minimum "
-        f"{spec.objective} for each limit on {spec.swept}, each point started from the "
-        "design of a verified point with a tighter limit (a feasible start), solved once "
-        "more from cold (the better kept: 'cold' in the table) and verified by the exact "
+        f"{spec.objective} for each limit on {spec.swept}, {how} and verified by the exact "
         f"simulator; {front.wall_s:.0f} s wall on {front.workers}. Data: "
         "`pareto.csv`, `pareto.json` (with the designs). The star is the problem's own "
         "optimum."

@@ -8,11 +8,13 @@ for a clock the test drives), never the code's own output.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import io
 import json
 import math
 import multiprocessing
 import os
+import signal
 import stat
 import threading
 from pathlib import Path
@@ -424,6 +426,13 @@ def _state(pid: int) -> str | None:
         return None
 
 
+def _cmdline(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_text()
+    except (FileNotFoundError, ProcessLookupError):
+        return ""
+
+
 def _children(pid: int) -> list[int]:
     out = []
     for entry in Path("/proc").iterdir():
@@ -460,18 +469,19 @@ def test_workers_end_when_their_parent_is_killed():
     proc = subprocess.Popen([sys.executable, "-c", _KILLED_PARENT], stdout=subprocess.PIPE)
     try:
         assert proc.stdout.readline().strip() == b"up"
-        servers = [
-            c
-            for c in _children(proc.pid)
-            if "forkserver" in Path(f"/proc/{c}/cmdline").read_text()
-        ]
+        servers = [c for c in _children(proc.pid) if "forkserver" in _cmdline(c)]
         workers = [w for s in servers for w in _children(s)]
         assert len(workers) == 2
     finally:
         proc.kill()
         proc.wait()
-    deadline = time.monotonic() + 30.0
     left = workers + servers
-    while time.monotonic() < deadline and any(_state(p) not in (None, "Z") for p in left):
-        time.sleep(0.1)
-    assert [p for p in left if _state(p) not in (None, "Z")] == []
+    try:
+        deadline = time.monotonic() + 30.0
+        while time.monotonic() < deadline and any(_state(p) not in (None, "Z") for p in left):
+            time.sleep(0.1)
+        assert [p for p in left if _state(p) not in (None, "Z")] == []
+    finally:
+        for pid in left:  # whatever the outcome, leave no process behind
+            with contextlib.suppress(ProcessLookupError):
+                os.kill(pid, signal.SIGKILL)

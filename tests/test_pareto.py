@@ -497,3 +497,59 @@ def test_keep_better_needs_the_gain_and_keeps_earlier_notes():
     assert not close["check"]["kept"] and close["repair"] == repair
     far = pareto._keep_better(spec, pt(7.0, repair=repair), pt(6.9), "check", None, 1e-6)
     assert far["check"]["kept"] and far["y"] == 6.9 and far["repair"] == repair
+
+
+class _Stub:
+    """An executor and progress bar that only record what is submitted."""
+
+    def __init__(self):
+        self.submitted, self.total = [], 0
+
+    def submit(self, fn, *args):
+        self.submitted.append(args)
+        return object()
+
+
+def test_checks_skip_points_solved_cold_and_repairs_wait_for_first_solves():
+    """Which points a cold check takes: 2 only.  Point 0 was solved cold; point 1 too,
+    though a kept repair has since given it a neighbour as its start (``solved_cold``
+    stays with it); point 3 is checked already; point 4 is being solved.  While point
+    4's first solve runs, no repair starts (its check and result could change the start
+    a repair takes), although point 2 is worse than point 1."""
+    sizing = _step_problem()
+    spec = pareto.front_spec(sizing, "stroke", "peak_g", 5, 0.1, 0.4)
+    design = {"vertical": {"crush_force": 1.0}}
+
+    def pt(y, warm, **notes):
+        record = {"design": design}
+        return {
+            "x": 0.1,
+            "y": y,
+            "status": "optimal",
+            "warm_start_from": warm,
+            "record": record,
+            **notes,
+        }
+
+    points = {
+        0: pt(20.0, None, solved_cold=True),
+        1: pt(15.0, 0, solved_cold=True, repair={"from": 0, "objective": 15.0, "kept": True}),
+        2: pt(15.5, 1),
+        3: pt(14.0, 2, check={"from": None, "objective": 14.1, "kept": False}),
+    }
+    stub = _Stub()
+    run = pareto._Sweep(stub, sizing, spec, 3, 1, 21, True, points)
+    running = object()
+    run.running[running] = (4, 3, "point")
+    assert run._checks({4}) == [2]
+    run.fill(2, stub)  # one worker free: the check of point 2, then nothing
+    assert [a[1] for a in stub.submitted] == [3] and stub.total == 1
+    assert list(run.running.values())[-1] == (2, None, "check")
+    points[2]["check"] = {"from": None, "objective": 15.6, "kept": False}
+    run.running = {running: (4, 3, "point")}
+    run.fill(2, stub)  # no check left to start, but point 4's first solve runs: wait
+    assert list(run.running.values()) == [(4, 3, "point")]
+    points[4] = pt(13.0, 3, check={"from": None, "objective": 13.0, "kept": False})
+    run.running.clear()
+    run.fill(2, stub)  # checks done, nothing running: point 2's repair from point 1
+    assert list(run.running.values()) == [(2, 1, "repair")]
