@@ -49,8 +49,8 @@ def watching() -> Iterator[Watch]:
             watch.raised = exc
             raise
 
-    signal.signal(signal.SIGINT, handler)
-    try:
+    try:  # installed inside: a signal right after it still restores the old handler
+        signal.signal(signal.SIGINT, handler)
         yield watch
     finally:
         signal.signal(signal.SIGINT, previous)
