@@ -896,6 +896,13 @@ def _design_terms(problem: Sizing, values: dict, s_sx, eps_sx) -> dict:
 # --------------------------------------------------------------------------- the driver
 
 
+def _feasible_first(row) -> tuple:
+    """Sort key of exact rows (violation, objective, ...): feasible ones first, by
+    objective; then the rest, by violation."""
+    infeasible = row[0] > FEASIBLE
+    return (infeasible, row[0] if infeasible else row[1])
+
+
 def _screen(problem: Sizing, free: list[_Free], sweep: int):
     """Exact screening of a coarse grid of designs: (violation, objective, s, exact),
     feasible designs first by objective, then the others by violation."""
@@ -903,7 +910,7 @@ def _screen(problem: Sizing, free: list[_Free], sweep: int):
     levels = [0.1, 0.5, 0.9] if n <= 3 else [0.25, 0.75]
     rows = [_exact_row(problem, free, np.array(s), sweep) for s in product(levels, repeat=n)]
     rows = [r for r in rows if r is not None]
-    rows.sort(key=lambda r: (r[0] > FEASIBLE, r[0] if r[0] > FEASIBLE else r[1]))
+    rows.sort(key=_feasible_first)
     return rows
 
 
@@ -1020,7 +1027,7 @@ def _edge_profile(problem: Sizing, free: list[_Free], sweep: int) -> list:
     top, rest = rows[:1], rows[1:]
     if top and not np.all(top[0][2][others] == 1.0):
         top, rest = [], rows  # the top design could not be simulated or sized
-    rest.sort(key=lambda r: (r[0] > FEASIBLE, r[0] if r[0] > FEASIBLE else r[1]))
+    rest.sort(key=_feasible_first)
     return top + rest
 
 
