@@ -31,9 +31,7 @@ from seatopt.problem import build_sizing, load_sizing
 PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "min-peak-transport-80.toml"
 
 
-def _run(
-    sizing, spec, workers: int, warm: bool, starts: int, sweep: int, check: bool = True
-) -> dict:
+def _run(sizing, spec, workers: int, warm: bool, starts: int, check: bool = True) -> dict:
     t0 = time.perf_counter()
     with Executor(workers=workers) as ex:
         front = pareto.pareto(
@@ -41,7 +39,6 @@ def _run(
             spec,
             executor=ex,
             starts=starts,
-            sweep=sweep,
             warm=warm,
             check=check,
             label="",
@@ -69,10 +66,10 @@ def main() -> int:
     spec = pareto.front_spec(sizing, "stroke", "peak_g", args.points)
     opts = problem.options
     runs = [
-        _run(sizing, spec, 1, True, opts.starts, opts.sweep),
-        _run(sizing, spec, 2, True, opts.starts, opts.sweep),
-        _run(sizing, spec, 2, False, opts.starts, opts.sweep),
-        _run(sizing, spec, 2, True, opts.starts, opts.sweep, check=False),
+        _run(sizing, spec, 1, True, opts.starts),
+        _run(sizing, spec, 2, True, opts.starts),
+        _run(sizing, spec, 2, False, opts.starts),
+        _run(sizing, spec, 2, True, opts.starts, check=False),
     ]
     serial, parallel, cold, unchecked = runs
 

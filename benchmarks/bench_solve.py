@@ -2,12 +2,13 @@
 
 For every shipped sizing problem: seatopt's solve time and verified objective beside
 ``scipy.optimize.differential_evolution`` driving the exact simulator over the same bounds
-(the constraints as a penalty: any exact violation of stroke, peak limit, break or
-bottoming makes a design infeasible and ranks it by its violation).  Prints JSON.
+(the batch simulator at the worst secondary start, the figures seatopt verifies with; the
+constraints as a penalty: any exact violation of stroke, peak limit, break or bottoming
+makes a design infeasible and ranks it by its violation).  Prints JSON.
 
-DE runs twice: with ``tol=1e-6`` (run until its population has collapsed: the baseline
-of sessions 1-4) and with scipy's default ``tol=0.01``, which on the shipped problems
-stops about three times sooner within 0.1 % of the same optimum (both with
+DE runs twice: with ``tol=1e-6`` (run until its population has collapsed) and with
+scipy's default ``tol=0.01``, which on the shipped problems stops sooner within 0.1 % of
+the same optimum (both with
 ``polish=False``: scipy's L-BFGS-B polish would difference a penalised, kinked objective,
 costing DE runs for no better answer).  For each run the
 benchmark also records when DE first came within 0.5 % of seatopt's objective
@@ -18,7 +19,7 @@ With ``--literal`` DE also runs as scipy's call reads with the same bounds and
 constraints (:func:`_baseline_literal`: the violation as a ``NonlinearConstraint``, tol
 and polish at their defaults).
 
-Targets (issue 4): an objective at least as good (within +0.5 %) and at least 30 times
+Targets: an objective at least as good (within +0.5 %) and at least 30 times
 faster; a single-load-case problem in under 2 s, a multi-load-case one in under 15 s.
 Each problem's row is also printed to stderr as soon as it is measured; give problem
 file names as arguments to run only those.
@@ -44,7 +45,6 @@ from seatopt.solve import (
     solve,
 )
 
-SWEEP = 21  # seatopt.solve's default worst-timing sweep
 # DE's wall-clock budget per problem (a 6-variable problem with sequences would otherwise
 # run for hours here); a row stopped by it says so.
 BUDGET_S = 900.0
@@ -76,9 +76,9 @@ def _baseline(sizing, tol: float, target: float | None, seed: int = 1) -> dict:
         calls += 1
         values = _values(sizing, free, s)
         try:
-            # The same dense sweep of secondary timings seatopt verifies with: a coarser one
-            # would let DE "beat" the worst case by missing it.
-            exact = [_exact_case(sizing, values, c, SWEEP) for c in sizing.load_cases]
+            # The same exact figures seatopt verifies with, from the batch simulator at the
+            # worst secondary start: a sampled worst case would let DE "beat" it by missing it.
+            exact = [_exact_case(sizing, values, c) for c in sizing.load_cases]
         except ValueError:
             return 1e6
         violation = _violation(sizing, exact)
@@ -127,7 +127,7 @@ def _baseline_literal(sizing, target: float | None, seed: int = 1) -> dict:
         if key not in cache:
             values = _values(sizing, free, s)
             try:
-                exact = [_exact_case(sizing, values, c, SWEEP) for c in sizing.load_cases]
+                exact = [_exact_case(sizing, values, c) for c in sizing.load_cases]
                 got = (_objective_value(sizing, values, exact), _violation(sizing, exact))
             except ValueError:
                 got = (1e6, 1e6)

@@ -20,7 +20,8 @@ try:
 except PackageNotFoundError:  # running from a source tree without installation
     __version__ = "0.0.0+unknown"
 
-_LAZY_MODULES = ("bounds", "records")  # they import cvxpy (about 1 s): loaded on first use
+# Loaded on first use: bounds and records import cvxpy (about 1 s), batch numba (0.3 s).
+_LAZY_MODULES = ("batch", "bounds", "records")
 
 
 def __getattr__(name: str):
@@ -32,6 +33,7 @@ def __getattr__(name: str):
 
 
 __all__ = [
+    "batch",
     "bounds",
     "records",
     "formulas",

@@ -87,7 +87,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     problem = load_sizing(args.problem)
     sizing = build_sizing(problem)
     opts = problem.options
-    result = solve(sizing, starts=opts.starts, sweep=opts.sweep)
+    result = solve(sizing, starts=opts.starts)
     summary = _result_json(result)
     if args.json:
         print(json.dumps(summary, indent=2))

@@ -295,14 +295,14 @@ def _seat_mass(sizing: Sizing, design: dict) -> float:
     return float(seat_mass(sizing, design))
 
 
-def solve_point(sizing: Sizing, starts: int, sweep: int, start: dict | None = None) -> dict:
+def solve_point(sizing: Sizing, starts: int, start: dict | None = None) -> dict:
     """Solve one point's problem; the JSON-ready record of the result.
 
     Parameters
     ----------
     sizing : Sizing
         The point's problem (:func:`variant`).
-    starts, sweep : int
+    starts : int
         As :func:`seatopt.solve.solve`.
     start : dict, optional
         A design {axis: {parameter: SI}} to start from (a neighbour's optimum).
@@ -316,7 +316,7 @@ def solve_point(sizing: Sizing, starts: int, sweep: int, start: dict | None = No
     from .cli import _result_json
 
     kw = {} if start is None else {"start": start}
-    result = solve(sizing, starts=starts, sweep=sweep, **kw)
+    result = solve(sizing, starts=starts, **kw)
     record = _plain(_result_json(result))
     record["mass_kg"] = _seat_mass(sizing, record["design"]) if record["design"] else None
     return record
@@ -632,7 +632,6 @@ def pareto(
     warm_starts: int = 1,
     warm: bool = True,
     check: bool = True,
-    sweep: int = 21,
     optimum: bool = False,
     title: str = "",
     source: str = "",
@@ -661,8 +660,6 @@ def pareto(
     check : bool
         Solve each warm-started point once more from cold, with ``starts`` starts, and
         keep the better (default; see the module docstring).
-    sweep : int
-        The solver's sweep of secondary timings.
     optimum : bool
         Also solve the unmodified problem (its optimum is marked on the chart).
 
@@ -692,7 +689,7 @@ def pareto(
     own = executor is None
     ex = Executor() if own else executor
     run = _Sweep(
-        ex, sizing, spec, starts, warm_starts, sweep, warm, points, check=check, optimum=opt
+        ex, sizing, spec, starts, warm_starts, warm, points, check=check, optimum=opt
     )
     front = Front(
         spec,
@@ -766,7 +763,6 @@ class _Sweep:
     spec: FrontSpec
     starts: int
     warm_starts: int
-    sweep: int
     warm: bool
     points: dict[int, dict] = field(default_factory=dict)
     check: bool = True  # solve each warm-started point once more from cold
@@ -782,7 +778,7 @@ class _Sweep:
         source = self.optimum if start_from == OPTIMUM else self.points.get(start_from)
         start = None if start_from is None else source["record"]["design"]
         starts = self.starts if start is None and kind != "quick" else self.warm_starts
-        fut = (ex or self.ex).submit(solve_point, problem, starts, self.sweep, start)
+        fut = (ex or self.ex).submit(solve_point, problem, starts, start)
         self.running[fut] = (i, start_from, kind)
         self.designs[fut] = start
         return fut
@@ -1307,7 +1303,6 @@ def _cmd_pareto(args: argparse.Namespace) -> int:
             checkpoint=Checkpoint(out / "pareto.checkpoint.jsonl"),
             resume=args.resume,
             starts=problem.options.starts,
-            sweep=problem.options.sweep,
             optimum=not args.no_optimum,
             warm=not args.cold,
             check=not args.no_check,

@@ -381,7 +381,6 @@ class OptionsSpec(_Strict):
     method: Literal["collocation", "shooting"] = "collocation"
     intervals: int = Field(default=60, ge=10, le=2000)
     starts: int = Field(default=3, ge=1, le=50)
-    sweep: int = Field(default=21, ge=3, le=400)
     polish: bool = False
 
 

@@ -583,7 +583,6 @@ def build_report(
         checkpoint=checkpoint,
         resume=resume,
         starts=problem.options.starts,
-        sweep=problem.options.sweep,
         optimum=True,
         title=problem.title,
         source=str(path),

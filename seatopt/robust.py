@@ -13,7 +13,7 @@ module asks how likely a fixed design is to exceed each limit when
 
 The seat does not change with its occupant: it is built once for the nominal occupant
 (its stiffness k = (2πf_n)²·m_nominal and strength are then fixed) and simulated exactly
-(:func:`seatopt.simulate.simulate`) with each sampled mass.
+(:func:`seatopt.batch.simulate`, a chunk of samples at a time) with each sampled mass.
 
 For each load case and limit (stroke limit, peak limit where set, break, bottoming) the
 result is the fraction of samples exceeding it with a **Clopper–Pearson** 95 % interval:
@@ -293,38 +293,108 @@ class _Case:
     v0: float
 
 
+SIMULATORS = ("batch", "reference")
+"""How samples are simulated: the compiled batch simulator (:mod:`seatopt.batch`), or one
+:func:`seatopt.simulate.simulate` run each (the reference, a slow cross-check)."""
+
+_CHUNK = 100  # samples in one task: one batch call, one checkpoint line
+
+
 @dataclass(frozen=True)
 class _Evaluate:
-    """One sample through every load case (picklable: sent to worker processes)."""
+    """A chunk of samples through every load case (picklable: sent to worker processes).
+
+    Returns, per sample, a list (one per load case) of figures, or ``{"error": text}``
+    for a sample whose pulse or run failed (the others of its chunk are kept).
+    """
 
     cases: tuple[_Case, ...]
     g: float
+    simulator: str = "batch"
 
-    def __call__(self, sample: dict) -> list[dict]:
+    def __call__(self, chunk: list[dict]) -> list:
+        out: list = [[] for _ in chunk]
+        for case in self.cases:
+            alive, moved = [], []
+            for i, sample in enumerate(chunk):
+                if not isinstance(out[i], list):
+                    continue  # failed on an earlier load case
+                try:
+                    moved.append(
+                        perturb(
+                            case.pulse,
+                            sample["peak"],
+                            sample["duration"],
+                            sample["secondary"],
+                            sample["start"],
+                        )
+                    )
+                    alive.append(i)
+                except ValueError as exc:
+                    out[i] = {"error": f"{case.name}: {exc}"}
+            figures = self._figures(case, moved, [chunk[i]["mass"] for i in alive])
+            for i, fig in zip(alive, figures, strict=True):
+                out[i] = fig if "error" in fig else out[i] + [fig]
+        return out
+
+    def _figures(self, case: _Case, moved: list, masses: list[float]) -> list[dict]:
+        if not moved:
+            return []
+        if self.simulator == "reference":
+            return [self._reference(case, p, m) for p, m in zip(moved, masses, strict=True)]
+        from . import batch
+
+        res = batch.simulate(
+            case.seat, moved, mass=masses, weight=case.weight, v0=case.v0, g=self.g
+        )
+        return [
+            {
+                "peak_g": float(res.peak_g[i]),
+                "max_stroke_m": float(res.max_stroke[i]),
+                "broke": bool(res.broke[i]),
+                "bottomed": bool(res.bottomed[i]),
+                "secondary_start_s": _secondary_start(p),
+            }
+            if res.ok[i]
+            else {"error": f"{case.name}: the exact simulation could not finish"}
+            for i, p in enumerate(moved)
+        ]
+
+    def _reference(self, case: _Case, pulse, mass: float) -> dict:
         from .simulate import simulate
 
-        out = []
-        for case in self.cases:
-            pulse = perturb(
-                case.pulse,
-                sample["peak"],
-                sample["duration"],
-                sample["secondary"],
-                sample["start"],
-            )
-            tr = simulate(
-                case.seat, pulse, mass=sample["mass"], weight=case.weight, v0=case.v0, g=self.g
-            )
-            out.append(
-                {
-                    "peak_g": tr.peak_g,
-                    "max_stroke_m": tr.max_stroke,
-                    "broke": bool(tr.broke),
-                    "bottomed": bool(tr.bottomed),
-                    "secondary_start_s": _secondary_start(pulse),
-                }
-            )
-        return out
+        try:
+            tr = simulate(case.seat, pulse, mass=mass, weight=case.weight, v0=case.v0, g=self.g)
+        except (RuntimeError, ValueError) as exc:
+            return {"error": f"{case.name}: {exc}"}
+        return {
+            "peak_g": tr.peak_g,
+            "max_stroke_m": tr.max_stroke,
+            "broke": bool(tr.broke),
+            "bottomed": bool(tr.bottomed),
+            "secondary_start_s": _secondary_start(pulse),
+        }
+
+
+class _SampleLines(Checkpoint):
+    """The study's checkpoint as the sweep sees it: a chunk's results are written one line
+    per sample (key ``fingerprint-index``), so that a study of another length or chunking
+    resumes every sample it shares; loading and clearing are the study's own."""
+
+    def __init__(self, checkpoint: Checkpoint, fp: str, keys: list[str], chunks: list[list[int]]):
+        super().__init__(checkpoint.path)
+        self.checkpoint, self.fp = checkpoint, fp
+        self.chunks = dict(zip(keys, chunks, strict=True))
+
+    def add(self, key: str, result: list) -> None:
+        for i, out in zip(self.chunks[key], result, strict=True):
+            self.checkpoint.add(f"{self.fp}-{i}", out)
+
+    def load(self) -> dict:
+        return {}
+
+    def clear(self) -> None:
+        pass
 
 
 def _secondary_start(pulse: pulses.Pulse) -> float | None:
@@ -465,6 +535,7 @@ def robust_study(
     executor: Executor | None = None,
     checkpoint: Checkpoint | str | Path | None = None,
     resume: bool = False,
+    simulator: str = "batch",
 ) -> RobustResult:
     """Monte Carlo study of a fixed design against the uncertainty model.
 
@@ -480,7 +551,10 @@ def robust_study(
     samples, seed : int, optional
         Override the model's.
     executor, checkpoint, resume
-        As for :func:`seatopt.executor.sweep`.
+        As for :func:`seatopt.executor.sweep`; a task (and a checkpoint line) is a chunk of
+        samples, simulated in one batch.
+    simulator : {"batch", "reference"}
+        See :data:`SIMULATORS`.
 
     Returns
     -------
@@ -503,29 +577,51 @@ def robust_study(
         }
         for i in range(n)
     ]
+    if simulator not in SIMULATORS:
+        raise ValueError(f"robust: simulator must be one of {SIMULATORS}, got {simulator!r}")
     fp = _fingerprint(sizing, design, model, seed)
-    evaluate = _Evaluate(cases, sizing.g)
+    evaluate = _Evaluate(cases, sizing.g, simulator)
     # The design's own figures (nominal pulse and occupant), beside the distributions;
     # first, so that a design the simulator cannot run fails before the sweep.
-    nominal = evaluate(dict(peak=1.0, duration=1.0, secondary=1.0, start=None, mass=sizing.mass))
+    (nominal,) = evaluate(
+        [dict(peak=1.0, duration=1.0, secondary=1.0, start=None, mass=sizing.mass)]
+    )
+    if "error" in nominal:
+        raise ValueError(f"robust: the nominal design: {nominal['error']}")
     t0 = time.perf_counter()
+    if checkpoint is not None and not isinstance(checkpoint, Checkpoint):
+        checkpoint = Checkpoint(checkpoint)
+    saved = checkpoint.load() if (checkpoint is not None and resume) else {}
+    if checkpoint is not None and not resume:
+        checkpoint.clear()
+    outputs: list = [saved.get(f"{fp}-{i}") for i in range(n)]
+    resumed = sum(o is not None for o in outputs)
+    todo = [i for i in range(n) if outputs[i] is None]
+    chunks = [todo[j : j + _CHUNK] for j in range(0, len(todo), _CHUNK)]
+    keys = [f"{fp}-from-{c[0]}" for c in chunks]
     res = sweep(
         evaluate,
-        items,
-        keys=[f"{fp}-{i}" for i in range(n)],
+        [[items[i] for i in c] for c in chunks],
+        keys=keys,
         executor=executor,
-        checkpoint=checkpoint,
-        resume=resume,
+        checkpoint=None if checkpoint is None else _SampleLines(checkpoint, fp, keys, chunks),
         label="robust samples",
     )
-    outputs = [res.done.get(f"{fp}-{i}") for i in range(n)]
-    failed = {int(k.rsplit("-", 1)[1]): v for k, v in res.failed.items()}
+    failed: dict[int, str] = {}
+    for key, chunk in zip(keys, chunks, strict=True):
+        if key in res.failed:
+            failed.update(dict.fromkeys(chunk, res.failed[key]))
+        for i, out in zip(chunk, res.done.get(key) or [], strict=False):
+            outputs[i] = out
+    for i, out in enumerate(outputs):
+        if isinstance(out, dict):
+            failed[i], outputs[i] = out["error"], None
     summary = _summary(sizing, design, model, n, seed, outputs, failed)
     for lc, fig in zip(summary["load_cases"], nominal, strict=True):
         lc["nominal"] = fig
     summary.update(
         time_s=time.perf_counter() - t0,
-        resumed=res.resumed,
+        resumed=resumed,
         interrupted=res.interrupted,
         executor=repr(executor) if executor is not None else "Executor(in this process)",
     )
@@ -694,7 +790,7 @@ def _solved_design(sizing, problem) -> dict:
     from .solve import solve
 
     opts = problem.options
-    result = solve(sizing, starts=opts.starts, sweep=opts.sweep)
+    result = solve(sizing, starts=opts.starts)
     if not result.design:
         raise ProblemError(
             f"{problem.source}: the sizing problem has no solution ({result.status})"

@@ -21,10 +21,11 @@ A mode is propagated in one of two ways (``simulate(method=...)``):
   terms as extra states, is an autonomous linear system ż = M z; it is stepped by the
   exact transition matrix exp(Mh), with the exponential's Taylor series as each step's
   dense output (exact to round-off).  The event functions are polynomials on each step:
-  steps where a root is possible (by a bound on the polynomial's change) are searched, so a
-  root is found even where the function does not change sign over the step (a turning
-  point and back), which lets turning points pass without ending the mode.  The work and
-  viscous dissipation are integrated term by term on the same series.
+  steps where a root is possible (by a bound on the polynomial's change) are searched for
+  it without sampling (:func:`seatopt.batch._kernel.first_crossing`), so a root is found
+  even where the function does not change sign over the step (a turning point and back, a
+  touch-and-go across a kink), which lets turning points pass without ending the mode.
+  The work and viscous dissipation are integrated term by term on the same series.
 - numerically: ``solve_ivp``'s DOP853, stepped directly, at ``rtol`` (where no closed form
   exists, as on an unevenly sampled long record, and on request: the independent check of
   the closed form in the tests), stopping at every turning point.
@@ -512,67 +513,6 @@ class _ClosedDense:
         return y[:, 0] if scalar else y
 
 
-def _horner(c: list[float], s: float) -> tuple[float, float]:
-    """Value and derivative at s of the polynomial with coefficients ``c`` (highest first)."""
-    f, df = 0.0, 0.0
-    for a in c:
-        df = df * s + f
-        f = f * s + a
-    return f, df
-
-
-def _poly_root(c: list[float], lo: float, hi: float, f_lo: float, f_hi: float) -> float:
-    """The root in [lo, hi] of a polynomial (coefficients ``c``, highest first) with values
-    ``f_lo``, ``f_hi`` of opposite signs there: Newton's method from the secant, kept inside
-    the shrinking bracket (bisection when a step leaves it), to 1e-15."""
-    if f_lo == 0.0 or f_hi == 0.0 or (f_lo > 0.0) == (f_hi > 0.0):
-        # a zero at an end, or a sign change at round-off level: the end nearer zero
-        return lo if abs(f_lo) <= abs(f_hi) else hi
-    x = lo - f_lo * (hi - lo) / (f_hi - f_lo)
-    for _ in range(200):
-        f, df = _horner(c, x)
-        if f == 0.0:
-            return x
-        if (f > 0.0) == (f_lo > 0.0):
-            lo = x
-        else:
-            hi = x
-        x_new = x - f / df if df != 0.0 else lo - 1.0
-        if not lo <= x_new <= hi:
-            x_new = 0.5 * (lo + hi)
-        if abs(x_new - x) <= 1e-15 or hi - lo <= 1e-15:
-            return x_new
-        x = x_new
-    return x
-
-
-# Where an event function may have a root inside a step without changing sign over it (a
-# double crossing: ẋ falling through zero and back within a step of a slow mode), the
-# step's Taylor series is sampled this finely to find the first crossing.
-_SAMPLES = np.linspace(0.0, 1.0, 65)[:, None] ** _DEGREES  # (65, N+1)
-
-
-def _crossings(coef: np.ndarray, direction: np.ndarray, s_end: np.ndarray) -> np.ndarray:
-    """First crossings of polynomials on [0, s_end]: ``coef`` (P, N+1), lowest first;
-    ``direction`` (P,) +1 rising, −1 falling, 0 either.  Each is sampled at 64 intervals,
-    then the first interval with a crossing is searched by Newton's method.  Returns (P,)
-    σ, NaN where there is none."""
-    scaled = coef * s_end[:, None] ** _DEGREES
-    g = scaled @ _SAMPLES.T  # (P, 65)
-    lo, hi = g[:, :-1], g[:, 1:]
-    sign = np.sign(g)  # (a product of the values themselves could underflow)
-    # lo ≤ 0 ≤ hi (rising) or lo ≥ 0 ≥ hi (falling): a sign change, the right way
-    hit = (sign[:, :-1] * sign[:, 1:] <= 0.0) & ((hi - lo) * direction[:, None] >= 0.0)
-    first = np.argmax(hit, axis=1).tolist()
-    out = np.full(len(coef), np.nan)
-    for p, j in enumerate(first):
-        if hit[p, j]:
-            c = scaled[p, ::-1].tolist()
-            u = _poly_root(c, j / 64.0, (j + 1) / 64.0, float(lo[p, j]), float(hi[p, j]))
-            out[p] = u * s_end[p]
-    return out
-
-
 _NO_TIMES = np.empty(0)
 _NO_STATES = np.empty((0, 4))
 
@@ -592,7 +532,9 @@ def _search(lin: _Linear, starts, evs, direction, events, s_last: float):
 
     Every step's event functions are polynomials (their Taylor series): a step can hold a
     root only where |g(0)| ≤ Σₙ₌₁ |cₙ|, the bound of the change over the step, and only
-    those steps are searched, so a double crossing inside a step is not missed.
+    those steps are searched, each by :func:`seatopt.batch._kernel.crossings` (monotone pieces
+    between the roots of the derivatives, no sampling), so a double crossing inside a
+    step is not missed.
     """
     series = (starts @ lin.by_state).reshape(len(starts), _ORDER + 1, lin.n)
     coef = series @ evs.T  # (steps, N+1, events): the events' Taylor coefficients
@@ -601,7 +543,10 @@ def _search(lin: _Linear, starts, evs, direction, events, s_last: float):
     if not rows.size:
         return [], False
     s_end = np.where(rows == len(starts) - 1, s_last, 1.0)
-    sig = _crossings(coef[rows, :, cols], direction[cols], s_end)
+    from .batch._kernel import crossings  # numba: imported on the first run, not with seatopt
+
+    terminal = np.array([events[i].terminal for i in cols.tolist()], dtype=bool)
+    sig = crossings(np.ascontiguousarray(coef[rows, :, cols]), direction[cols], s_end, terminal)
     found = sorted(
         (r, s_r, i)
         for r, s_r, i in zip(rows.tolist(), sig.tolist(), cols.tolist(), strict=True)

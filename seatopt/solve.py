@@ -6,14 +6,17 @@ worst peak occupant deceleration over its load cases, subject to the stroke avai
 tolerance on the peak and "the seat must not break".  Each load case's trajectory is
 transcribed by :mod:`seatopt.transcribe`; IPOPT solves the NLP with exact Hessians.
 
-The answer is always judged by the exact simulator (:mod:`seatopt.simulate`):
+The answer is always judged by the exact simulator: its figures come from the batch
+simulator (:mod:`seatopt.batch`), the NLP's windows and knots from the reference
+trajectories (:mod:`seatopt.simulate`) at the starts that matter.
 
 1. **Multi-start.** A coarse grid of designs is screened by exact simulation; the best few
    (feasible first, then by objective) start the NLP.
 2. **Continuation.** Each start is solved with wide kink smoothing, then narrow.
 3. **Exchange over the pulse family.** For a load case whose secondary pulse may start
-   anywhere, the NLP first sees a few timings; a dense exact sweep then finds the design's
-   worst timing, which is added, until no timing is worse than the NLP believes.
+   anywhere, the NLP first sees a few timings; the design's worst start, found to 1e-6 s
+   by :func:`seatopt.batch.worst_case`, is added, until no start is worse than the NLP
+   believes.
 4. **Verification and back-off.** The optimum is re-simulated exactly.  Where the exact
    stroke or peak exceeds a limit (the smooth model is not the exact one), that limit is
    tightened in the NLP by the excess and the problem re-solved.  A result is ``optimal``
@@ -33,9 +36,8 @@ import casadi as ca
 import numpy as np
 from scipy.optimize import OptimizeResult
 
-from . import interrupt, pulses, seats
+from . import batch, interrupt, pulses, seats
 from .backend import is_symbolic
-from .dri import dri as dri_index
 from .dri import spine_response
 from .family import StrengthFamily
 from .simulate import simulate
@@ -250,11 +252,9 @@ def _values(problem: Sizing, free: list[_Free], s) -> dict[str, dict]:
     return out
 
 
-def _timings(case: LoadCase, n: int) -> list[float | None]:
-    if not case.worst or not isinstance(case.pulse, pulses.Composite):
-        return [None]
-    lo, hi = case.pulse.secondary_window()
-    return list(np.linspace(lo, hi, n))
+def _worst_timing(case: LoadCase) -> bool:
+    """Whether the load case's secondary pulse may start anywhere (its worst start)."""
+    return case.worst and isinstance(case.pulse, pulses.Composite) and bool(case.pulse.secondaries)
 
 
 def _scenario_pulse(case: LoadCase, start: float | None) -> pulses.Pulse:
@@ -263,22 +263,47 @@ def _scenario_pulse(case: LoadCase, start: float | None) -> pulses.Pulse:
     return case.pulse.with_secondary_start(start)
 
 
+class _Runs:
+    """The reference trajectories of one design on one load case, run on demand at a
+    secondary start and kept: the NLP's windows and knots come from them, while every
+    figure the solver judges by comes from the batch simulator (:func:`_exact_case`)."""
+
+    def __init__(self, problem: Sizing, values: dict, case: LoadCase):
+        self.problem, self.values, self.case = problem, values, case
+        self.spine = problem.axis(case.axis).dri_limit is not None
+        self._runs: dict = {}
+
+    def trajectory(self, start: float | None):
+        key = None if start is None else round(float(start), 12)
+        if key not in self._runs:
+            self._runs[key] = _run(self.problem, self.values, self.case, start)
+        return self._runs[key]
+
+    def kinks(self, start: float | None) -> tuple[float, ...]:
+        """The times of the run's events (the mesh's knots)."""
+        return tuple(e.t for e in self.trajectory(start).events)
+
+    def windows(self, start: float | None, split: bool = False) -> list[_Window]:
+        """The run's windows (:func:`_windows`); ``split`` cuts them at unloadings too,
+        except with a spine model, whose states a cut would restart."""
+        tr = self.trajectory(start)
+        return _windows(_scenario_pulse(self.case, start), tr, split and not self.spine)
+
+
 @dataclass
 class _Exact:
-    """Exact figures of one design on one load case: maxima over the sweep of timings."""
+    """Exact figures of one design on one load case, at the worst secondary start where the
+    secondary may start anywhere (:func:`seatopt.batch.worst_case`)."""
 
     peak: float
     stroke: float
     broke: bool
     post_elastic: float
     bottomed: bool
-    peak_start: float | None  # the timing of the largest peak
-    stroke_start: float | None  # the timing of the largest stroke
-    t_stroke: float  # when the largest stroke is reached (for the horizon)
-    kinks: dict = field(default_factory=dict)  # timing -> kink times of that run
-    windows: dict = field(default_factory=dict)  # timing -> [_Window] of that run
-    cut_windows: dict = field(default_factory=dict)  # the same, cut at unloadings
-    dri: float = 0.0  # the largest DRI over the timings (0 unless the axis limits it)
+    peak_start: float | None  # the start of the largest peak
+    stroke_start: float | None  # the start of the largest stroke
+    runs: _Runs  # the reference trajectories, on demand
+    dri: float = 0.0  # the largest DRI over the starts (0 unless the axis limits it)
 
 
 @dataclass(frozen=True)
@@ -355,34 +380,34 @@ _MAX_CUTS = 3  # unloadings before the largest stroke that start a window of the
 _CUT_GAP = 1e-3  # s; the shortest window a cut may make
 
 
-def _exact_case(problem: Sizing, values: dict, case: LoadCase, sweep: int) -> _Exact:
-    dri_on = problem.axis(case.axis).dri_limit is not None
-    runs = [(start, _run(problem, values, case, start, dri_on)) for start in _timings(case, sweep)]
-    i_pk = max(range(len(runs)), key=lambda i: runs[i][1].peak)
-    i_st = max(range(len(runs)), key=lambda i: runs[i][1].max_stroke)
-    top = runs[i_st][1]
+def _exact_case(problem: Sizing, values: dict, case: LoadCase, refine: bool = True) -> _Exact:
+    """The design's exact figures on the load case from the batch simulator: at the worst
+    secondary start to 1e-6 s where it may start anywhere (``refine``; without it, the
+    best start of the dense sweep alone, a screening's figure), else at the case's own."""
+    axis = problem.axis(case.axis)
+    seat = axis.seat(values[axis.name], problem.mass, 1e-4)
+    spine = axis.dri_limit is not None
+    kw = dict(mass=problem.mass, weight=case.weight, v0=case.v0, g=problem.g)
+    runs = _Runs(problem, values, case)
+    if not _worst_timing(case):
+        r = batch.simulate(seat, case.pulse, dri=spine, **kw)
+        if not bool(r.ok):
+            raise ValueError(f"load case {case.name}: the exact simulation could not finish")
+        return _Exact(
+            peak=float(r.peak), stroke=float(r.max_stroke), broke=bool(r.broke),
+            post_elastic=float(r.post_elastic_energy), bottomed=bool(r.bottomed),
+            peak_start=None, stroke_start=None, runs=runs,
+            dri=float(r.dri) if spine else 0.0,
+        )
+    figures = ("stroke", "peak_g") + (("dri",) if spine else ())
+    wc = batch.worst_case(seat, case.pulse, of=figures, refine=refine, **kw)
+    top = wc["stroke"].result
     return _Exact(
-        peak=runs[i_pk][1].peak,
-        stroke=top.max_stroke,
-        broke=any(tr.broke for _, tr in runs),
-        post_elastic=max(tr.post_elastic_energy for _, tr in runs),
-        bottomed=any(tr.bottomed for _, tr in runs),
-        peak_start=runs[i_pk][0],
-        stroke_start=runs[i_st][0],
-        t_stroke=float(top.t[int(np.argmax(top.x))]),
-        kinks={start: tuple(e.t for e in tr.events) for start, tr in runs},
-        windows={start: _windows(_scenario_pulse(case, start), tr) for start, tr in runs},
-        cut_windows={
-            start: _windows(_scenario_pulse(case, start), tr, split=True) for start, tr in runs
-        }
-        if not dri_on
-        else {},
-        dri=max(_dri(tr, problem.g) for _, tr in runs) if dri_on else 0.0,
+        peak=wc["peak_g"].value * problem.g, stroke=wc["stroke"].value, broke=wc.broke,
+        post_elastic=float(top.post_elastic_energy), bottomed=wc.bottomed,
+        peak_start=wc["peak_g"].start[0], stroke_start=wc["stroke"].start[0], runs=runs,
+        dri=wc["dri"].value if spine else 0.0,
     )
-
-
-def _dri(tr, g: float) -> float:
-    return dri_index(tr.t, tr.occupant, g)
 
 
 def _objective_value(problem: Sizing, values: dict, exact: list[_Exact]) -> float:
@@ -903,12 +928,12 @@ def _feasible_first(row) -> tuple:
     return (infeasible, row[0] if infeasible else row[1])
 
 
-def _screen(problem: Sizing, free: list[_Free], sweep: int):
+def _screen(problem: Sizing, free: list[_Free]):
     """Exact screening of a coarse grid of designs: (violation, objective, s, exact),
     feasible designs first by objective, then the others by violation."""
     n = len(free)
     levels = [0.1, 0.5, 0.9] if n <= 3 else [0.25, 0.75]
-    rows = [_exact_row(problem, free, np.array(s), sweep) for s in product(levels, repeat=n)]
+    rows = [_exact_row(problem, free, np.array(s), False) for s in product(levels, repeat=n)]
     rows = [r for r in rows if r is not None]
     rows.sort(key=_feasible_first)
     return rows
@@ -920,7 +945,7 @@ _FORCES = ("strength", "crush_force", "preload")
 _ROOMIEST = ("natural_frequency", "break_stroke", "plateau", "stroke")
 
 
-def _stroke_edge(problem: Sizing, free: list[_Free], sweep: int, base: np.ndarray):
+def _stroke_edge(problem: Sizing, free: list[_Free], base: np.ndarray):
     """The design ``base`` with its force sized on exact simulations (:func:`_edge_level`)
     until the largest stroke just fits: (violation, objective, s, exact) or None.
 
@@ -933,7 +958,7 @@ def _stroke_edge(problem: Sizing, free: list[_Free], sweep: int, base: np.ndarra
     def fits(level: float):
         s = base.copy()
         s[i_f] = level
-        row = _exact_row(problem, free, s, sweep)
+        row = _exact_row(problem, free, s, False)
         if row is None:
             return None
         return _stroke_margin(problem, _values(problem, free, s), row[3]), row
@@ -1009,7 +1034,7 @@ def _edge_level(fits, target: float):
     return best
 
 
-def _edge_profile(problem: Sizing, free: list[_Free], sweep: int) -> list:
+def _edge_profile(problem: Sizing, free: list[_Free]) -> list:
     """Stroke-edge designs (:func:`_stroke_edge`) over a coarse grid of the other free
     parameters: the stiffest and roomiest first, then the others best first (feasible,
     then by objective).  Empty unless exactly one free parameter is a force."""
@@ -1021,7 +1046,7 @@ def _edge_profile(problem: Sizing, free: list[_Free], sweep: int) -> list:
     for combo in product(levels, repeat=len(others)):
         base = np.array([1.0 if f.name in _ROOMIEST else 0.5 for f in free])
         base[others] = combo
-        row = _stroke_edge(problem, free, sweep, base)
+        row = _stroke_edge(problem, free, base)
         if row is not None:
             rows.append(row)
     top, rest = rows[:1], rows[1:]
@@ -1059,9 +1084,9 @@ def _case_scens(i: int, case: LoadCase, e: _Exact, start: float | None, cut: boo
     """The scenarios of load case i at one secondary timing: one per deceleration (per
     piece of it between unloadings, with ``cut``), chained."""
     sequence = isinstance(case.pulse, pulses.Sequence)
-    kinks = e.kinks.get(start, ())
-    cut = cut and bool(e.cut_windows)  # no cuts with a spine model
-    windows = (e.cut_windows if cut else e.windows)[start]
+    kinks = e.runs.kinks(start)
+    cut = cut and not e.runs.spine  # no cuts with a spine model
+    windows = e.runs.windows(start, split=cut)
     return [
         _Scen(i, start, w.t_end(), kinks, w.t0, cut, w.at_unloading, k > 0, sequence, w.at_top)
         for k, w in enumerate(windows)
@@ -1084,17 +1109,15 @@ def _cuts_differ(exact: list[_Exact], scens: list[_Scen]) -> bool:
     """Whether the exact run at some scenario's timing unloads before its largest stroke
     (see :func:`_windows`)."""
     for sc in scens:
-        e = exact[sc.case]
-        for k, windows in e.cut_windows.items():
-            if _same_start(k, sc.start) and len(windows) != len(e.windows[k]):
-                return True
+        runs = exact[sc.case].runs
+        if not runs.spine and len(runs.windows(sc.start, True)) != len(runs.windows(sc.start)):
+            return True
     return False
 
 
 def solve(
     problem: Sizing,
     starts: int = 3,
-    sweep: int = 21,
     max_rounds: int = 6,
     verbose: bool = False,
     start: dict | None = None,
@@ -1110,8 +1133,6 @@ def solve(
         feasible screened designs that are not near a start already tried, is probed with
         a short IPOPT run and pursued only if its exact objective beats the incumbent;
         a start whose probe fails is solved on the full mesh if the start itself does.
-    sweep : int
-        Timings of the secondary pulse in the exact worst-case sweep.
     max_rounds : int
         Exchange and back-off rounds per start.
     start : dict, optional
@@ -1122,24 +1143,23 @@ def solve(
     t_start = time.perf_counter()
     if len({c.axis for c in problem.load_cases}) > 1:
         parts = [
-            solve(sub, starts, sweep, max_rounds, verbose, start)
+            solve(sub, starts, max_rounds, verbose, start)
             for sub in _axis_problems(problem)
         ]
         return _combine(problem, parts, t_start)
     free = _free_variables(problem)
-    sweep_start = max(5, sweep // 4)
     first = None
     if start is not None:
-        first = _exact_row(problem, free, _scaled(free, start), sweep_start)
+        first = _exact_row(problem, free, _scaled(free, start), False)
     # A feasible start with no further starts to screen for needs no edge profile (about
     # 30 exact runs, a third of a warm Pareto point's time).
     lone = first is not None and first[0] <= FEASIBLE and starts <= 1
-    edge = [] if lone else _edge_profile(problem, free, sweep_start)
+    edge = [] if lone else _edge_profile(problem, free)
     if first is None and edge:
         first = edge.pop(_first_edge(free, edge))
     screened = edge
     if not edge and (starts > 1 or first is None):
-        screened = _screen(problem, free, sweep_start)
+        screened = _screen(problem, free)
     if first is None:
         if not screened:
             return _failed(problem, "no design in the box could be simulated", t_start)
@@ -1151,7 +1171,7 @@ def solve(
         if diagnosis["no_seat_can"]:
             cand = _unsolved(problem, free, first, "no seat can meet the tolerance")
             return _result(problem, free, cand, t_start, 0, diagnosis)
-    best = _from_start(problem, free, first[2], first[3], sweep, max_rounds, verbose, None, False)
+    best = _from_start(problem, free, first[2], first[3], max_rounds, verbose, None, False)
     if best is None or best["stats"]["return_status"] not in _CONVERGED:
         # IPOPT's warm start failed: before the costly cold continuation, ask the physical
         # limit (two LPs) whether any seat at all could meet the tolerances.
@@ -1159,7 +1179,7 @@ def solve(
             diagnosis = _diagnosis(problem, best["exact"])
             if diagnosis["no_seat_can"]:
                 return _result(problem, free, best, t_start, 1, diagnosis)
-        cold = _from_start(problem, free, first[2], first[3], sweep, max_rounds, verbose)
+        cold = _from_start(problem, free, first[2], first[3], max_rounds, verbose)
         if cold is not None and (best is None or _better(cold, best)):
             best = cold
         elif (
@@ -1182,7 +1202,7 @@ def solve(
         probes += 1
         # A probe runs on a coarse mesh: it only has to tell whether this basin is better.
         coarse = replace(problem, method=replace(problem.method, intervals=_coarse(problem)))
-        probe = _from_start(coarse, free, s0, exact0, sweep, 1, verbose, _PROBE, False, probe=True)
+        probe = _from_start(coarse, free, s0, exact0, 1, verbose, _PROBE, False, probe=True)
         if probe is None:
             tried.append(s0)
             continue
@@ -1196,7 +1216,7 @@ def solve(
             # Pursued within a trust region about the probe's design: the full mesh's
             # first rounds would otherwise leave the probe's basin (measured on transport
             # 50 ft/s, whose best basin is a narrow one at 19.5 Hz).
-            again = (problem, free, probe["s"], probe["exact"], sweep, max_rounds, verbose)
+            again = (problem, free, probe["s"], probe["exact"], max_rounds, verbose)
             cut = probe["violation"] >= _PROBE_SLACK and _unloads(probe)  # pursued for its cuts
         elif not best["verified"] or objective0 < best["objective"] * (1 - 1e-4):
             # The probe failed, but its start is an exact, feasible design (see above)
@@ -1204,7 +1224,7 @@ def solve(
             # mesh from there.  Measured on the three-axis seat's second deceleration,
             # where the coarse mesh cannot follow the rebound: the start beat the first
             # start's answer by 7 %.
-            again, cut = (problem, free, s0, exact0, sweep, max_rounds, verbose), False
+            again, cut = (problem, free, s0, exact0, max_rounds, verbose), False
         if again is not None:
             cand = _from_start(*again, trust=_PROBE_TRUST, cut=cut)
             if cand is not None:
@@ -1212,11 +1232,11 @@ def solve(
             if cand is not None and (best is None or _better(cand, best)):
                 best = cand
     if start is not None and _left_the_start(first, best):
-        first = _exact_row(problem, free, first[2], sweep)  # the sweep ``best`` was judged on
+        first = _exact_row(problem, free, first[2])  # refined, as ``best`` was judged
     if start is not None and _left_the_start(first, best):
         # The NLP wandered from a feasible start into a worse basin (seen on Pareto fronts,
         # where the start is the neighbour's optimum): solve again within a trust region.
-        again = (problem, free, first[2], first[3], sweep, max_rounds, verbose)
+        again = (problem, free, first[2], first[3], max_rounds, verbose)
         cand = _from_start(*again, trust=_PROBE_TRUST)
         if cand is not None and (best is None or _better(cand, best)):
             best = cand
@@ -1395,11 +1415,12 @@ def _scaled(free: list[_Free], design: dict) -> np.ndarray:
     return np.clip(np.array(s), 0.0, 1.0)
 
 
-def _exact_row(problem: Sizing, free: list[_Free], s: np.ndarray, sweep: int):
-    """(violation, objective, s, exact) of one design, or None if it cannot be simulated."""
+def _exact_row(problem: Sizing, free: list[_Free], s: np.ndarray, refine: bool = True):
+    """(violation, objective, s, exact) of one design, or None if it cannot be simulated;
+    without ``refine``, at the best start of the dense sweep (see :func:`_exact_case`)."""
     values = _values(problem, free, s)
     try:
-        exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
+        exact = [_exact_case(problem, values, c, refine) for c in problem.load_cases]
     except ValueError:
         return None  # an inconsistent corner of the box (e.g. break inside the elastic range)
     return (_violation(problem, exact), _objective_value(problem, values, exact), s, exact)
@@ -1410,7 +1431,6 @@ def _from_start(
     free,
     s0,
     exact0,
-    sweep,
     max_rounds,
     verbose,
     options=None,
@@ -1444,12 +1464,12 @@ def _from_start(
             box = None if trust is None else (s_trust - trust, s_trust + trust)
             nlp = _NLP(replace(problem, method=method), free, scens, backoff, options, box, probe)
             w, stats = nlp.solve(nlp.guess(s0), fallback=fallback)
-        cand = _candidate(problem, free, nlp, w, stats, sweep)
+        cand = _candidate(problem, free, nlp, w, stats)
         if not cand["verified"] and nlp.defers_narrow and stats["return_status"] in _CONVERGED:
             fine = nlp.narrow(w, _NARROW_ITER)  # the wide band's own error may be what failed
             if fine is not None:
                 w, stats = fine
-                cand = _candidate(problem, free, nlp, w, stats, sweep)
+                cand = _candidate(problem, free, nlp, w, stats)
         s, exact = cand["s"], cand["exact"]
         if verbose:
             print(
@@ -1484,15 +1504,15 @@ def _from_start(
         scens = _scenarios(problem, exact, extra, cut)
         s0, nlp, w = s, None, None
     for _ in range(2 if problem.polish and best is not None and best["verified"] else 0):
-        best = _polished(problem, free, best, sweep, verbose)
+        best = _polished(problem, free, best, verbose)
     return best
 
 
-def _candidate(problem: Sizing, free: list[_Free], nlp, w, stats: dict, sweep: int) -> dict:
+def _candidate(problem: Sizing, free: list[_Free], nlp, w, stats: dict) -> dict:
     """An NLP solution with its exact runs, figures, objective, violation and verdict."""
     s = np.clip(w[: len(free)], 0.0, 1.0)
     values = _values(problem, free, s)
-    exact = [_exact_case(problem, values, c, sweep) for c in problem.load_cases]
+    exact = [_exact_case(problem, values, c) for c in problem.load_cases]
     nlp_cases = nlp.figures(w)
     cand = dict(
         s=s,
@@ -1511,7 +1531,7 @@ def _candidate(problem: Sizing, free: list[_Free], nlp, w, stats: dict, sweep: i
     return cand
 
 
-def _polished(problem: Sizing, free: list[_Free], best: dict, sweep: int, verbose: bool):
+def _polished(problem: Sizing, free: list[_Free], best: dict, verbose: bool):
     """One more solve of ``best``'s NLP with the mesh's knots at the kinks of ``best``'s own
     exact runs, not those of the round's start design: the NLP's optimum then converges
     to the exact one at the collocation's order (otherwise it stalls at the knots'
@@ -1520,7 +1540,7 @@ def _polished(problem: Sizing, free: list[_Free], best: dict, sweep: int, verbos
     one to three warm NLP solves (``Sizing.polish``, off by default)."""
     old = best["nlp"]
     scens = [
-        replace(sc, knots=best["exact"][sc.case].kinks.get(sc.start, sc.knots)) for sc in old.scens
+        replace(sc, knots=best["exact"][sc.case].runs.kinks(sc.start)) for sc in old.scens
     ]
     backoff, options, box = old.args
     backoff = dict(backoff)
@@ -1528,7 +1548,7 @@ def _polished(problem: Sizing, free: list[_Free], best: dict, sweep: int, verbos
     w = nlp.guess(best["s"])
     for _ in range(3):  # the exact run may exceed a limit by the finer error: back off
         w, stats = nlp.solve(w, fallback=False)
-        cand = _candidate(problem, free, nlp, w, stats, sweep)
+        cand = _candidate(problem, free, nlp, w, stats)
         if cand["verified"] or not _back_off(problem, cand["exact"], backoff):
             break
         nlp.set_backoff(backoff)
@@ -1542,10 +1562,9 @@ def _polished(problem: Sizing, free: list[_Free], best: dict, sweep: int, verbos
     return cand if keep else best
 
 
-def _run(problem: Sizing, values: dict, case: LoadCase, start: float | None, fine=False):
-    """The exact simulation of a design on a load case at one secondary timing; ``fine``
-    adds a 0.2 ms output grid, for the spine model's input (the occupant deceleration is
-    smooth between events but not linear)."""
+def _run(problem: Sizing, values: dict, case: LoadCase, start: float | None):
+    """The reference simulation (trajectory and events) of a design on a load case at one
+    secondary start."""
     axis = problem.axis(case.axis)
     seat = axis.seat(values[axis.name], problem.mass, 1e-4)
     return simulate(
@@ -1555,7 +1574,6 @@ def _run(problem: Sizing, values: dict, case: LoadCase, start: float | None, fin
         weight=case.weight,
         v0=case.v0,
         g=problem.g,
-        dt_out=2e-4 if fine else None,
     )
 
 
@@ -1579,11 +1597,7 @@ def _window_of(sc: _Scen, exact: list[_Exact], tol: float = 1e-9) -> _Window | N
 
 def _windows_of(sc: _Scen, exact: list[_Exact]) -> list[_Window]:
     """The exact run's windows at the scenario's secondary timing."""
-    e = exact[sc.case]
-    for k, windows in (e.cut_windows if sc.cut and e.cut_windows else e.windows).items():
-        if _same_start(k, sc.start):
-            return windows
-    return []
+    return exact[sc.case].runs.windows(sc.start, split=sc.cut)
 
 
 def _windows_moved(scens: list[_Scen], exact: list[_Exact], starts: list[float]) -> bool:
@@ -1592,8 +1606,6 @@ def _windows_moved(scens: list[_Scen], exact: list[_Exact], starts: list[float])
     NLP's solution put it (``starts``, the windows' starts)."""
     for sc, t0 in zip(scens, starts, strict=True):
         windows = _windows_of(sc, exact)
-        if not windows:
-            continue  # a timing the exact sweep did not run: nothing to compare with
         mine = [o for o in scens if o.case == sc.case and _same_start(o.start, sc.start)]
         if len(windows) != len(mine):
             return True

@@ -72,7 +72,7 @@ def test_front_of_a_velocity_step_matches_the_closed_form():
     """
     sizing = _step_problem()
     spec = pareto.front_spec(sizing, "stroke", "peak_g", 3, 0.12, 0.36)
-    front = pareto.pareto(sizing, spec, starts=3, sweep=21, warm=False)
+    front = pareto.pareto(sizing, spec, starts=3, warm=False)
     assert [p["index"] for p in front.points] == [0, 1, 2]
     assert [p["warm_start_from"] for p in front.points] == [None, None, None]
     _check_closed_form(front)
@@ -89,7 +89,7 @@ def test_warm_started_front_of_a_velocity_step_matches_the_closed_form():
     closed-form curve at its limit."""
     sizing = _step_problem()
     spec = pareto.front_spec(sizing, "stroke", "peak_g", 4, 0.12, 0.36)
-    front = pareto.pareto(sizing, spec, starts=3, sweep=21)
+    front = pareto.pareto(sizing, spec, starts=3)
     assert "check" not in front.points[0]
     for i, p in enumerate(front.points[1:], start=1):
         assert p["warm_start_from"] == (None if p["check"]["kept"] else i - 1)
@@ -236,7 +236,7 @@ def test_ctrl_c_keeps_points_done_and_resume_finishes(tmp_path, monkeypatch):
     one point is kept with its text and tried again on resume."""
     calls = []
 
-    def fake(sizing, starts, sweep, start=None):
+    def fake(sizing, starts, start=None):
         calls.append(sizing.axes[0].stroke_limit)
         if len(calls) == 3 and not resumed:
             raise KeyboardInterrupt
@@ -263,7 +263,7 @@ def test_ctrl_c_keeps_points_done_and_resume_finishes(tmp_path, monkeypatch):
     assert [p["mark"] for p in second.points] == ["front"] * 5
 
 
-def _dying_point(sizing, starts, sweep, start=None):
+def _dying_point(sizing, starts, start=None):
     """A point whose worker process dies (as if killed or out of memory); in the main
     process (a resume without workers) a fake record."""
     if multiprocessing.parent_process() is not None:
@@ -455,7 +455,7 @@ def test_each_warm_point_is_checked_from_cold_and_the_better_kept(monkeypatch):
     spec = pareto.front_spec(sizing, "stroke", "peak_g", 4, 0.12, 0.36)
     calls = []
 
-    def fake(point, starts, sweep, start=None):
+    def fake(point, starts, start=None):
         i = spec.limits.index(point.axes[0].stroke_limit)
         calls.append((i, start is None, starts))
         record = _fake_record(point)
@@ -465,7 +465,7 @@ def test_each_warm_point_is_checked_from_cold_and_the_better_kept(monkeypatch):
         return record
 
     monkeypatch.setattr(pareto, "solve_point", fake)
-    front = pareto.pareto(sizing, spec, starts=3, sweep=21)
+    front = pareto.pareto(sizing, spec, starts=3)
     assert sorted(calls) == sorted(
         [(0, True, 3), (1, False, 1), (2, False, 1), (3, False, 1)]
         + [(1, True, 3), (2, True, 3), (3, True, 3)]
@@ -477,7 +477,7 @@ def test_each_warm_point_is_checked_from_cold_and_the_better_kept(monkeypatch):
     assert p2["y"] == pytest.approx(0.99 * _least_peak_g(spec.limits[2]), rel=1e-12)
     assert not p3["check"]["kept"] and p3["warm_start_from"] == 2
     calls.clear()
-    front = pareto.pareto(sizing, spec, starts=3, sweep=21, check=False)
+    front = pareto.pareto(sizing, spec, starts=3, check=False)
     assert len(calls) == 4 and not any("check" in p for p in front.points)
 
 
@@ -538,7 +538,7 @@ def test_checks_skip_points_solved_cold_and_repairs_wait_for_first_solves():
         3: pt(14.0, 2, check={"from": None, "objective": 14.1, "kept": False}),
     }
     stub = _Stub()
-    run = pareto._Sweep(stub, sizing, spec, 3, 1, 21, True, points)
+    run = pareto._Sweep(stub, sizing, spec, 3, 1, True, points)
     running = object()
     run.running[running] = (4, 3, "point")
     assert run._checks({4}) == [2]

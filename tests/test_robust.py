@@ -272,6 +272,9 @@ def _write_design(tmp_path: Path, design=DESIGN) -> Path:
 def test_cli_interrupt_and_resume(tmp_path, monkeypatch, capsys):
     """Ctrl-C after 4 samples: exit 130, 4 samples checkpointed; --resume computes the other
     8 and reports what a study without interruption reports."""
+    import seatopt.robust as robust
+
+    monkeypatch.setattr(robust, "_CHUNK", 1)  # a task per sample, so that 4 updates are 4
     design = _write_design(tmp_path)
     argv = ["robust", PROBLEM, "--samples", "12", "--design", str(design), "--json"]
     real_update = Progress.update
@@ -395,11 +398,12 @@ def test_failing_samples_are_counted_not_fatal(sizing, monkeypatch):
 
     real = robust._Evaluate.__call__
 
-    def flaky(self, sample):
-        if sample["mass"] < 80.0:
+    def flaky(self, chunk):
+        if chunk[0]["mass"] < 80.0:
             raise RuntimeError("integrator gave up")
-        return real(self, sample)
+        return real(self, chunk)
 
+    monkeypatch.setattr(robust, "_CHUNK", 1)  # a task per sample: one raises alone
     monkeypatch.setattr(robust._Evaluate, "__call__", flaky)
     model = robust_model({**MASS_ONLY, "samples": 8, "seed": 2})
     res = robust_study(sizing, DESIGN, model)
@@ -407,3 +411,19 @@ def test_failing_samples_are_counted_not_fatal(sizing, monkeypatch):
     assert 0 < light < 8
     assert res.summary["failed"] == light and res.summary["completed"] == 8 - light
     assert all("RuntimeError: integrator gave up" in v for v in res.failed.values())
+
+
+def test_batch_samples_equal_the_reference_simulator(sizing):
+    """The study's samples from the batch simulator, in chunks, equal one reference run
+    each (:func:`seatopt.simulate`, an independent implementation) to 1e-9."""
+    model = robust_model({"samples": 9, "seed": 3})
+    fast = robust_study(sizing, DESIGN, model)
+    slow = robust_study(sizing, DESIGN, model, simulator="reference")
+    assert fast.summary["completed"] == slow.summary["completed"] == 9
+    for a, b in zip(fast.outputs, slow.outputs, strict=True):
+        for x, y in zip(a, b, strict=True):
+            assert x["peak_g"] == pytest.approx(y["peak_g"], rel=1e-9)
+            assert x["max_stroke_m"] == pytest.approx(y["max_stroke_m"], rel=1e-9)
+            assert (x["broke"], x["bottomed"]) == (y["broke"], y["bottomed"])
+    with pytest.raises(ValueError, match="simulator must be one of"):
+        robust_study(sizing, DESIGN, model, simulator="euler")

@@ -226,15 +226,23 @@ def test_long_record_in_closed_form_matches_dop853_restarted_at_every_sample(nam
     """A long evenly sampled record is propagated interval by interval in closed form; the
     reference is DOP853 (rtol 1e-12) restarted at every sample, so that no kink of the
     interpolant falls inside one of its steps (a long record normally gives it corners
-    only at the ends).  Agreement to 1e-8 (observed: 1e-10 on 25 random records)."""
+    only at the ends).  Agreement to 1e-8 (observed: 1e-10 on 25 random records).
+
+    A contact from rest where the record starts to ramp is the exception: the distortion
+    leaves zero like (t − t_c)³, and the event fires once it leaves the round-off band
+    (seatopt.batch._kernel.NOISE, 1e-13 of its change over the step), (1e-13)^(1/3) ≈ 5e-5 of a
+    step after t_c: 3e-8 s here, at a distortion of 1e-24 m.  It is held to 1e-4 of the
+    record's sample spacing instead."""
     seat, weight = _RECORD_SEATS[name]
     rec = _long_record(300, start=0.005)
     fast = simulate(seat, rec, mass=M, weight=weight)
     monkeypatch.setattr(pulses.Record, "_ALL_CORNERS", 10**9)
     ref = simulate(seat, rec, mass=M, weight=weight, method="dop853", rtol=1e-12)
     assert [e.kind for e in fast.events] == [e.kind for e in ref.events]
+    spacing = float(rec.time[1] - rec.time[0])
     for a, b in zip(fast.events, ref.events, strict=True):
-        assert a.t == pytest.approx(b.t, abs=1e-8)
+        from_rest = a.kind == "contact" and abs(b.x - seat.slack) < 1e-12
+        assert a.t == pytest.approx(b.t, abs=1e-4 * spacing if from_rest else 1e-8)
     assert fast.peak == pytest.approx(ref.peak, rel=1e-8)
     assert fast.max_stroke == pytest.approx(ref.max_stroke, rel=1e-8)
     assert abs(fast.work[-1] - ref.work[-1]) <= 1e-8 * np.max(np.abs(ref.work))

@@ -1,0 +1,14 @@
+"""Exact simulation in batches at compiled speed, and the true worst timing.
+
+:func:`simulate` runs many seats through many pulses (numpy broadcasting) with the physics,
+events and end of run of :func:`seatopt.simulate`, compiled with numba and keeping no
+trajectory; :func:`sweep` runs one seat at many starts of a composite pulse's secondaries;
+:func:`worst_case` finds the starts that maximise the stroke, the peak or the DRI, by a
+dense sweep and refinement
+(docs/physics.md, "The batch simulator").  Trajectories stay with :func:`seatopt.simulate`,
+which remains the reference.
+"""
+
+from ._api import FIGURES, BatchResult, Worst, WorstCase, simulate, sweep, worst_case
+
+__all__ = ["BatchResult", "Worst", "WorstCase", "simulate", "sweep", "worst_case", "FIGURES"]

@@ -1,0 +1,502 @@
+"""The batch simulator's entry points: many exact runs at once, and the worst timing."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .. import pulses as _pulses
+from ..seats import ForceLaw
+from ..units import G0, parse
+from . import _kernel as K
+from ._encode import Encoded, encode_pulse, encode_seat
+
+__all__ = ["BatchResult", "Worst", "WorstCase", "simulate", "sweep", "worst_case", "FIGURES"]
+
+_MASS = 90.718474  # 200 lb, the report's passenger (simulate's default)
+
+
+@dataclass(frozen=True)
+class BatchResult:
+    """Exact figures of many runs, as arrays of the broadcast shape of the inputs (SI).
+
+    Attributes
+    ----------
+    peak : occupant deceleration's maximum F/m, m/s² (with the weight, where on).
+    peak_g : the same in g.  peak_time : when it is reached, s.
+    max_stroke : largest distortion x, m.  stroke_time : when it is reached, s.
+    broke, bottomed : bool.  post_elastic_energy : area under the loading curve beyond the
+    elastic limit up to the largest distortion reached, J (Fig. 14).
+    dri : the Dynamic Response Index (:mod:`seatopt.dri`), NaN unless asked for.
+    ok : False where a run could not be completed (a chattering kink, a seat that cannot
+    carry the weight); its figures are NaN.
+    """
+
+    peak: np.ndarray
+    peak_g: np.ndarray
+    peak_time: np.ndarray
+    max_stroke: np.ndarray
+    stroke_time: np.ndarray
+    broke: np.ndarray
+    bottomed: np.ndarray
+    post_elastic_energy: np.ndarray
+    dri: np.ndarray
+    ok: np.ndarray
+
+    def __len__(self) -> int:
+        return int(self.peak.size)
+
+    def row(self, index) -> BatchResult:
+        """The figures of one run (0-d arrays)."""
+        return BatchResult(**{k: np.asarray(getattr(self, k)[index]) for k in _FIELDS})
+
+
+_FIELDS = tuple(BatchResult.__dataclass_fields__)
+
+FIGURES = {"stroke": "max_stroke", "peak_g": "peak_g", "dri": "dri"}
+"""The figures :func:`worst_case` maximises, by name, and the field each reads."""
+
+
+def _as_array(value: Any) -> np.ndarray:
+    if isinstance(value, np.ndarray):
+        return value
+    if isinstance(value, list | tuple):
+        out = np.empty(len(value), dtype=object)
+        out[:] = list(value)
+        return out
+    out = np.empty((), dtype=object)
+    out[()] = value
+    return out
+
+
+def _quantities(values: np.ndarray, dim: str, name: str) -> np.ndarray:
+    flat = [parse(v, dim, name) for v in values.ravel()]
+    return np.array(flat, dtype=float).reshape(values.shape)
+
+
+def _unique(objects: np.ndarray, encode) -> tuple[list, np.ndarray]:
+    """Encode each distinct object once; the index of each element's encoding."""
+    seen: dict[int, int] = {}
+    codes, index = [], np.empty(objects.size, dtype=np.int64)
+    for i, obj in enumerate(objects.ravel()):
+        key = id(obj)
+        if key not in seen:
+            seen[key] = len(codes)
+            codes.append(encode(obj))
+        index[i] = seen[key]
+    return codes, index
+
+
+def _pack_seats(codes: list[np.ndarray]) -> np.ndarray:
+    width = max(c.size for c in codes)
+    out = np.zeros((len(codes), width))
+    for i, c in enumerate(codes):
+        out[i, : c.size] = c
+    return out
+
+
+def _pack_pulses(codes: list[Encoded]):
+    piece_ptr = np.cumsum([0] + [c.pieces.shape[0] for c in codes])
+    comp_ptr = np.cumsum([0] + [c.comp.size for c in codes])
+    freq_ptr = np.cumsum([0] + [c.freqs.size for c in codes])
+    pieces = np.concatenate([c.pieces for c in codes]) if codes else np.zeros((0, K.P_COLS))
+    return (
+        np.ascontiguousarray(pieces),
+        piece_ptr.astype(np.int64),
+        np.concatenate([c.comp for c in codes]).astype(np.int64),
+        comp_ptr.astype(np.int64),
+        np.concatenate([c.freqs for c in codes] + [np.zeros(0)]),
+        freq_ptr.astype(np.int64),
+        np.array([c.t_init for c in codes]),
+        np.array([c.delta_v for c in codes]),
+    )
+
+
+def _kernel_runs(
+    seat_codes, seat_of, pulse_codes, pulse_of, masses, g_ws, v0s, dri, movable, shifts
+) -> np.ndarray:
+    """Call the kernel: (runs, N_OUT) figures."""
+    out = np.zeros((masses.size, K.N_OUT))
+    if masses.size == 0:
+        return out
+    K.run_many(
+        _pack_seats(seat_codes),
+        np.ascontiguousarray(masses, dtype=float),
+        np.ascontiguousarray(g_ws, dtype=float),
+        np.ascontiguousarray(v0s, dtype=float),
+        np.ascontiguousarray(seat_of, dtype=np.int64),
+        *_pack_pulses(pulse_codes),
+        np.ascontiguousarray(pulse_of, dtype=np.int64),
+        np.ascontiguousarray(movable, dtype=np.int64),
+        np.ascontiguousarray(shifts, dtype=float),
+        bool(dri),
+        out,
+    )
+    return out
+
+
+def _result(out: np.ndarray, shape: tuple, g: np.ndarray, dri: bool) -> BatchResult:
+    ok = out[:, K.O_STATUS] == K.STATUS_OK
+    bad = ~ok
+
+    def col(i):
+        v = out[:, i].copy()
+        v[bad] = np.nan
+        return v.reshape(shape)
+
+    return BatchResult(
+        peak=col(K.O_PEAK),
+        peak_g=col(K.O_PEAK) / g.reshape(shape),
+        peak_time=col(K.O_TPEAK),
+        max_stroke=col(K.O_STROKE),
+        stroke_time=col(K.O_TSTROKE),
+        broke=(out[:, K.O_BROKE] != 0.0).reshape(shape),
+        bottomed=(out[:, K.O_BOTTOMED] != 0.0).reshape(shape),
+        post_elastic_energy=col(K.O_POST),
+        dri=col(K.O_DRI) / g.reshape(shape) if dri else np.full(shape, np.nan),
+        ok=ok.reshape(shape),
+    )
+
+
+def simulate(
+    seats: Any,
+    pulses: Any,
+    mass: Any = _MASS,
+    weight: Any = False,
+    v0: Any = 0.0,
+    g: float = G0,
+    dri: bool = False,
+) -> BatchResult:
+    """Exact runs of seats through pulses, broadcast against each other (numpy rules).
+
+    The same physics, events and end of run as :func:`seatopt.simulate` (the reference,
+    which also gives trajectories); compiled, with no trajectory kept.
+
+    Parameters
+    ----------
+    seats : ForceLaw or array-like of them
+    pulses : Pulse or array-like of them
+        Every pulse with a closed form: half-sines, trapezoids of every rise shape,
+        triangles, composites, sequences, records (linear between samples).
+    mass, weight, v0 : scalars or array-likes
+        Occupant mass (kg or a string with units), weight on (1 g preload, vertical axis),
+        initial distortion rate (m/s).
+    g : float
+        m/s² per g, for the weight, ``peak_g`` and the DRI.
+    dri : bool
+        Also drive the spine model with F/m and report the DRI (from rest at the start).
+
+    Returns
+    -------
+    BatchResult
+        Arrays of the broadcast shape; ``[i, j]`` of ``seats[:, None]`` against ``pulses``
+        is seat i in pulse j.
+
+    Examples
+    --------
+    >>> from seatopt import batch, pulses, seats
+    >>> seat = seats.ElasticPlastic(k=4.74e5, strength=24900.0, break_at=0.3048)
+    >>> res = batch.simulate(seat, [pulses.table_i("transport", v) for v in (50, 80)])
+    >>> res.peak_g.shape
+    (2,)
+    """
+    arrays = np.broadcast_arrays(
+        _as_array(seats), _as_array(pulses), _as_array(mass), _as_array(weight), _as_array(v0)
+    )
+    shape = arrays[0].shape
+    seat_codes, seat_of = _unique(arrays[0], encode_seat)
+    pulse_codes, pulse_of = _unique(arrays[1], _encode_checked)
+    masses = _quantities(arrays[2], "mass", "mass").ravel()
+    if np.any(~(masses > 0)) or np.any(~np.isfinite(masses)):
+        raise ValueError("batch.simulate: mass must be positive and finite")
+    v0s = _quantities(arrays[4], "velocity", "v0").ravel()
+    if np.any(~np.isfinite(v0s)):
+        raise ValueError("batch.simulate: v0 must be finite")
+    g_ws = np.where(np.array([bool(w) for w in arrays[3].ravel()], dtype=bool), g, 0.0)
+    no_shift = np.zeros((max(len(pulse_codes), 1), 0), dtype=np.int64)
+    out = _kernel_runs(
+        seat_codes,
+        seat_of,
+        pulse_codes,
+        pulse_of,
+        masses,
+        g_ws,
+        v0s,
+        dri,
+        no_shift,
+        np.zeros((masses.size, 0)),
+    )
+    return _result(out, shape, np.full(masses.size, g), dri)
+
+
+def _encode_checked(pulse: Any) -> Encoded:
+    if not isinstance(pulse, _pulses.Pulse):
+        raise TypeError(f"batch: a pulse must be a seatopt.pulses pulse, got {pulse!r}")
+    return encode_pulse(pulse)
+
+
+# --------------------------------------------------------------------------- worst timing
+
+
+@dataclass(frozen=True)
+class Worst:
+    """The secondary starts (s, one per secondary) that maximise one figure, its value
+    (m for the stroke, g for the peak and the DRI) and every figure at those starts."""
+
+    figure: str
+    start: tuple[float, ...]
+    value: float
+    result: BatchResult
+
+
+@dataclass(frozen=True)
+class WorstCase:
+    """:func:`worst_case`'s answer: a :class:`Worst` per figure asked for (``case["stroke"]``),
+    whether any start swept or refined breaks or bottoms the seat, the sweep's step per
+    secondary (s) and the number of runs it took."""
+
+    worst: dict[str, Worst]
+    broke: bool
+    bottomed: bool
+    step: tuple[float, ...]
+    runs: int
+
+    def __getitem__(self, figure: str) -> Worst:
+        return self.worst[figure]
+
+
+_SWEEP_FRACTION = 1.0 / 16  # sweep step: at most this fraction of the secondary's width
+_NEAR_BEST = 0.01  # local maxima within this fraction of the largest are refined
+_START_TOL = 1e-6  # s: the refined start's accuracy
+_TIE = 1e-9  # relative difference below which two sampled figures are one flat top
+_BUDGET = 200_000  # runs of a joint sweep of several secondaries, at most
+
+
+def worst_case(
+    seat: ForceLaw,
+    pulse: _pulses.Composite,
+    mass: Any = _MASS,
+    of: Sequence[str] = ("stroke", "peak_g"),
+    weight: bool = False,
+    v0: Any = 0.0,
+    g: float = G0,
+    budget: int = _BUDGET,
+    refine: bool = True,
+) -> WorstCase:
+    """The starts of the secondary pulses, anywhere in their windows, that maximise each
+    figure ``of`` ("stroke", "peak_g", "dri"), found to 1e-6 s.
+
+    Method: a dense sweep of each secondary's window (:meth:`Composite.secondary_window`)
+    with a step no coarser than its width/16, then every local maximum of the sampled
+    figure within 1 % of the largest is refined by nested grids: 16 evenly spaced starts
+    across the two steps about it, the best of them the centre of the next bracket, a
+    sixteenth as wide, down to 1e-6 s.
+
+    Why no maximum wider than the step is missed: let t* be a local maximum of the figure
+    f(t) whose neighbourhood on which f rises to t* and falls after it reaches at least one
+    step Δ to each side.  That neighbourhood holds a sampled start on each side of t*, so
+    the largest sample in it, t_i, has both sampled neighbours no higher and lying on the
+    unimodal slopes (a sample is a local maximum of the sweep); t* lies within [t_i − Δ,
+    t_i + Δ], the first bracket, and every refinement keeps it bracketed, since on a
+    unimodal stretch the maximum is within one sub-step of the best sub-sample.  Maxima
+    narrower than 2Δ (a kink's spike) may be missed by the sweep; the step is set by the
+    secondary's width because the figure's dependence on its start varies on that scale.
+
+    Several secondaries: their starts are swept jointly on the product grid of the
+    windows (each axis at width/16, made coarser evenly if the grid would exceed
+    ``budget`` runs: see ``step`` in the answer), local maxima are grid points no lower than
+    their 3^S − 1 neighbours, and each within 1 % is refined by the nested grid in all
+    starts at once (8 per axis and round, bracket shrinking fourfold).  The argument above
+    holds per cell: a maximum whose unimodal neighbourhood holds the grid cell about it is
+    found.
+
+    Parameters
+    ----------
+    seat : ForceLaw
+    pulse : Composite
+        A base pulse with secondary half-sines (Table I, a fitted record's model, ...).
+    mass, weight, v0, g : as in :func:`simulate`.
+    of : figures to maximise.
+    budget : most runs of the joint sweep.
+    refine : bool
+        Refine the sweep's maxima (default); without it the answer is the sweep's best
+        sampled start, within the figure's change over one step of the true worst (a
+        screening's figure).
+
+    Returns
+    -------
+    WorstCase
+    """
+    if not isinstance(pulse, _pulses.Composite) or not pulse.secondaries:
+        raise ValueError("batch.worst_case: the pulse must be a composite with secondaries")
+    figures = [FIGURES.get(f) for f in of]
+    if not of or None in figures:
+        raise ValueError(f"batch.worst_case: figures must be among {list(FIGURES)}, got {of!r}")
+    ctx = _Context(seat, pulse, mass, weight, v0, g, "dri" in of)
+    grid, step = ctx.grid(budget)
+    res = ctx.run(grid)
+    broke, bottomed = bool(np.any(res.broke)), bool(np.any(res.bottomed))
+    worst = {}
+    for name, field in zip(of, figures, strict=True):
+        values = np.nan_to_num(getattr(res, field).ravel(), nan=-np.inf)
+        if not np.isfinite(np.max(values)):
+            raise ValueError("batch.worst_case: the exact simulation failed at every start")
+        if not refine:
+            i = int(np.argmax(values))
+            at = res.row(np.unravel_index(i, grid.shape[:-1]))
+            start = grid.reshape(-1, grid.shape[-1])[i]
+            worst[name] = Worst(name, tuple(float(s) for s in start), float(values[i]), at)
+            continue
+        cands = []
+        for idx in _local_maxima(values.reshape(grid.shape[:-1])):
+            t, f, extra = ctx.refine(grid[idx], step, field)
+            broke, bottomed = broke or extra[0], bottomed or extra[1]
+            cands.append((f, t))
+        f_best, t_best = max(cands, key=lambda c: c[0])
+        at = ctx.run(t_best[None, :])
+        worst[name] = Worst(name, tuple(float(s) for s in t_best), float(f_best), at.row(0))
+    return WorstCase(worst, broke, bottomed, tuple(step), ctx.runs)
+
+
+def sweep(
+    seat: ForceLaw,
+    pulse: _pulses.Composite,
+    starts: Any,
+    mass: Any = _MASS,
+    weight: bool = False,
+    v0: Any = 0.0,
+    g: float = G0,
+    dri: bool = False,
+) -> BatchResult:
+    """Runs of one seat through a composite pulse with its secondaries moved to ``starts``.
+
+    Parameters
+    ----------
+    seat : ForceLaw
+    pulse : Composite
+    starts : array-like
+        Secondary start times (s): shape (N,) for a pulse with one secondary, (N, S) for S.
+    mass, weight, v0, g, dri : as in :func:`simulate`.
+
+    Returns
+    -------
+    BatchResult
+        Of shape (N,): run i has the secondaries starting at ``starts[i]``, the pulse being
+        otherwise the same (``pulse.with_secondary_start(*starts[i])``).
+    """
+    if not isinstance(pulse, _pulses.Composite) or not pulse.secondaries:
+        raise ValueError("batch.sweep: the pulse must be a composite with secondaries")
+    at = np.asarray(starts, dtype=float)
+    n_sec = len(pulse.secondaries)
+    if at.ndim == 1 and n_sec == 1:
+        at = at[:, None]
+    if at.ndim != 2 or at.shape[1] != n_sec or not np.all(np.isfinite(at)):
+        raise ValueError(
+            f"batch.sweep: starts must be finite, of shape (N,) or (N, {n_sec}) for this "
+            f"pulse's {n_sec} secondaries, got shape {np.shape(starts)}"
+        )
+    return _Context(seat, pulse, mass, weight, v0, g, dri).run(at)
+
+
+def _local_maxima(values: np.ndarray) -> list[tuple]:
+    """Grid points no lower than every neighbour (edges count) and within _NEAR_BEST of
+    the largest, best first; of a flat top (neighbours equal to _TIE) only its first
+    point in index order, which stands for the whole top."""
+    top = np.max(values)
+    tie = _TIE * abs(top)  # values this close are equal (a flat top's round-off)
+    padded = np.pad(values, 1, constant_values=-np.inf)
+    is_max = np.ones(values.shape, dtype=bool)
+    for offset in np.ndindex(*(3,) * values.ndim):
+        if all(o == 1 for o in offset):
+            continue
+        window = tuple(slice(o, o + n) for o, n in zip(offset, values.shape, strict=True))
+        neighbour = padded[window]
+        earlier = offset < (1,) * values.ndim  # a neighbour before this point in index order
+        is_max &= (values > neighbour + tie) if earlier else (values >= neighbour - tie)
+    floor = top - _NEAR_BEST * abs(top)
+    picks = np.argwhere(is_max & (values >= floor))
+    order = np.argsort(-values[tuple(picks.T)])
+    return [tuple(p) for p in picks[order]]
+
+
+class _Context:
+    """One seat, occupant and composite pulse, encoded once; runs at shifted starts."""
+
+    def __init__(self, seat, pulse: _pulses.Composite, mass, weight, v0, g, dri):
+        self.code = encode_pulse(pulse)
+        self.seat = encode_seat(seat)
+        self.mass = parse(mass, "mass", "mass")
+        self.v0 = parse(v0, "velocity", "v0")
+        self.g_w = g if weight else 0.0
+        self.g, self.dri = g, dri
+        self.windows = np.array([pulse.secondary_window(i) for i in range(len(pulse.secondaries))])
+        self.widths = np.array([s.width for s in pulse.secondaries])
+        self.starts0 = np.array([s.start for s in pulse.secondaries])
+        self.runs = 0
+
+    def grid(self, budget: int) -> tuple[np.ndarray, np.ndarray]:
+        """The sweep's starts (grid shape + (S,)) and its step per secondary."""
+        lo, hi = self.windows[:, 0], self.windows[:, 1]
+        span = hi - lo
+        step = self.widths * _SWEEP_FRACTION
+        counts = np.where(span > 0, np.ceil(span / step).astype(int) + 1, 1)
+        while np.prod(counts.astype(float)) > budget:
+            step = step * 1.25
+            counts = np.where(span > 0, np.ceil(span / step).astype(int) + 1, 1)
+        axes = [np.linspace(a, b, n) for a, b, n in zip(lo, hi, counts, strict=True)]
+        step = np.array([(b - a) / max(n - 1, 1) for a, b, n in zip(lo, hi, counts, strict=True)])
+        mesh = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
+        return mesh, step
+
+    def run(self, starts: np.ndarray) -> BatchResult:
+        """Runs at the secondary starts ``starts`` (..., S)."""
+        flat = starts.reshape(-1, starts.shape[-1])
+        n = flat.shape[0]
+        self.runs += n
+        movable = np.array([self.code.secondaries], dtype=np.int64)
+        out = _kernel_runs(
+            [self.seat],
+            np.zeros(n, dtype=np.int64),
+            [self.code],
+            np.zeros(n, dtype=np.int64),
+            np.full(n, self.mass),
+            np.full(n, self.g_w),
+            np.full(n, self.v0),
+            self.dri,
+            movable,
+            flat - self.starts0,
+        )
+        return _result(out, starts.shape[:-1], np.full(n, self.g), self.dri)
+
+    def refine(self, centre: np.ndarray, step: np.ndarray, field: str):
+        """Nested grids about a sampled maximum down to _START_TOL: (starts, value,
+        (broke, bottomed) seen on the way)."""
+        s = centre.size
+        per_axis = 16 if s == 1 else 8
+        lo_w, hi_w = self.windows[:, 0], self.windows[:, 1]
+        half = step.astype(float).copy()
+        best_t, best_f = centre.astype(float), -math.inf
+        broke = bottomed = False
+        while True:
+            axes = [
+                np.linspace(max(c - h, a), min(c + h, b), per_axis) if h > 0 else np.array([c])
+                for c, h, a, b in zip(best_t, half, lo_w, hi_w, strict=True)
+            ]
+            pts = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, s)
+            res = self.run(pts)
+            vals = np.nan_to_num(getattr(res, field).ravel(), nan=-np.inf)
+            broke, bottomed = (
+                broke or bool(np.any(res.broke)),
+                bottomed or bool(np.any(res.bottomed)),
+            )
+            i = int(np.argmax(vals))
+            if vals[i] >= best_f:
+                best_t, best_f = pts[i], float(vals[i])
+            sub = np.array([ax[1] - ax[0] if ax.size > 1 else 0.0 for ax in axes])
+            if np.all(sub <= _START_TOL):
+                return best_t, best_f, (broke, bottomed)
+            half = sub
