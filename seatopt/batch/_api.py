@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -233,10 +234,22 @@ def simulate(
     return _result(out, shape, np.full(masses.size, g), dri)
 
 
+_ENCODED: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+"""Pulses encoded so far (a pulse is immutable; the solver asks for the same ones again)."""
+
+
 def _encode_checked(pulse: Any) -> Encoded:
     if not isinstance(pulse, _pulses.Pulse):
         raise TypeError(f"batch: a pulse must be a seatopt.pulses pulse, got {pulse!r}")
-    return encode_pulse(pulse)
+    try:
+        return _ENCODED[pulse]
+    except (KeyError, TypeError):  # TypeError: a pulse that cannot be hashed
+        code = encode_pulse(pulse)
+    try:
+        _ENCODED[pulse] = code
+    except TypeError:
+        pass
+    return code
 
 
 # --------------------------------------------------------------------------- worst timing
@@ -427,7 +440,7 @@ class _Context:
     """One seat, occupant and composite pulse, encoded once; runs at shifted starts."""
 
     def __init__(self, seat, pulse: _pulses.Composite, mass, weight, v0, g, dri):
-        self.code = encode_pulse(pulse)
+        self.code = _encode_checked(pulse)
         self.seat = encode_seat(seat)
         self.mass = parse(mass, "mass", "mass")
         self.v0 = parse(v0, "velocity", "v0")

@@ -150,11 +150,13 @@ def first_crossing(c, order, s_end, direction, d, roots, new_roots):
     first piece whose ends bracket zero the right way holds the crossing.
     """
     deg = order
-    s = 1.0
+    s, total = 1.0, 0.0
     for j in range(order + 1):
         d[0, j] = c[j] * s
+        total += abs(d[0, j])
         s *= s_end
-    while deg > 0 and d[0, deg] == 0.0:
+    # terms below 1e-18 of the whole cannot move a value on [0, 1] past round-off
+    while deg > 0 and abs(d[0, deg]) <= 1e-18 * total:
         deg -= 1
     if deg == 0 or _definite(d[0], deg):
         return -1.0
@@ -189,7 +191,7 @@ def first_crossing(c, order, s_end, direction, d, roots, new_roots):
             roots[k] = new_roots[k]
         n_r = n_new
     a = 0.0
-    f_a = horner(d[0], deg, a)
+    f_a = d[0, 0]
     for k in range(n_r + 1):
         b = roots[k] if k < n_r else 1.0
         if b < a:
@@ -551,14 +553,34 @@ def _entry(cache_key, cache_n, big_k, big_c, mask, freqs, dri, c_r, c_phi, c_w, 
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _series(r, rows, n, z, ser):
-    """Taylor coefficients in σ of the dynamic rows over a step from z."""
-    for j in range(NT):
+def _series(z, n, iw, freqs, h, big_k, big_c, dri, upto, u, ser):
+    """Taylor coefficients in σ of the dynamic rows over a step from z, to order ``upto``:
+    u_{j+1} = (M h) u_j / (j + 1) from u₀ = z, with M's sparsity (the mode's seat row,
+    the load's ramp, each frequency's rotation, the spine model's row)."""
+    for i in range(n):
+        u[i] = z[i]
+    rows = 4 if dri else 2
+    for i in range(rows):
+        ser[i, 0] = u[i]
+    om2, damp = SPINE_OMEGA * SPINE_OMEGA, 2.0 * SPINE_ZETA * SPINE_OMEGA
+    for j in range(upto):
+        c = h / (j + 1)
+        x, v = u[0], u[1]
+        acc = u[iw] - big_k * x - big_c * v
+        for k in range(freqs.size):
+            iy = iw + 2 + 2 * k
+            acc += u[iy]
+            y, q = u[iy], u[iy + 1]
+            u[iy], u[iy + 1] = c * freqs[k] * q, -c * freqs[k] * y
+        if dri:
+            d, dv = u[2], u[3]
+            u[2] = c * dv
+            u[3] = c * (u[4] - om2 * d - damp * dv + big_k * x + big_c * v)
+            u[4] = 0.0
+        u[0], u[1] = c * v, c * acc
+        u[iw], u[iw + 1] = c * u[iw + 1], 0.0
         for i in range(rows):
-            acc = 0.0
-            for col in range(n):
-                acc += r[j, i, col] * z[col]
-            ser[i, j] = acc
+            ser[i, j + 1] = u[i]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -586,17 +608,6 @@ def _note(best, t, x, occ, delta):
 
 
 @njit(cache=True, inline="always", error_model="numpy")
-def _low_series(r, rows, n, z, low):
-    """The series' first LOW + 1 coefficients of the dynamic rows (σ⁰ … σ^LOW)."""
-    for j in range(LOW + 1):
-        for i in range(rows):
-            acc = 0.0
-            for col in range(n):
-                acc += r[j, i, col] * z[col]
-            low[i, j] = acc
-
-
-@njit(cache=True, inline="always", error_model="numpy")
 def _may_vanish(c0, c1, c2, bound, s_end):
     """Whether c0 + c1·σ + c2·σ² + ρ(σ), |ρ| ≤ bound·σ³, can vanish on [0, s_end]."""
     q_end = c0 + (c1 + c2 * s_end) * s_end
@@ -609,16 +620,6 @@ def _may_vanish(c0, c1, c2, bound, s_end):
             return True
         least = min(least, abs(q_v))
     return least <= bound * s_end * s_end * s_end
-
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _low_coefficient(low, j, h, e_r0, e_r1, e_q, e_d):
-    acc = e_r0 * low[0, j] + e_r1 * low[1, j]
-    if e_q != 0.0:
-        acc += e_q * (j + 1) * low[1, j + 1] / h
-    if e_d != 0.0:
-        acc += e_d * low[3, j]
-    return acc
 
 
 @njit(cache=True, error_model="numpy")
@@ -635,10 +636,10 @@ def _solve_mode(ctx, force, t0, t1, y, segment, ev, n_ev, best, work):
     fx, fv, f0 = force
     act, n_act, mask = segment
     cache_key, cache_n, c_r, c_phi, c_w, c_h, c_cs = work[0]
-    z, az, ser, poly, dtab, roots, nroots, flag, found_sig, found_ev, low = work[1]
+    z, az, ser, poly, dtab, roots, nroots, flag, found_sig, found_ev, low, u = work[1]
     big_k, big_c = fx / m, fv / m
     slot = _entry(cache_key, cache_n, big_k, big_c, mask, freqs, dri, c_r, c_phi, c_w, c_h, c_cs)
-    r, phi, wb, h, cs = c_r[slot], c_phi[slot], c_w[slot], c_h[slot], c_cs[slot]
+    phi, wb, h, cs = c_phi[slot], c_w[slot], c_h[slot], c_cs[slot]
     rows, iw, n = _layout(freqs.size, dri)
     _note(best, t0, y[0], (fx * y[0] + fv * y[1] + f0) / m, y[2])
     z[:n] = 0.0
@@ -659,16 +660,21 @@ def _solve_mode(ctx, force, t0, t1, y, segment, ev, n_ev, best, work):
     n_steps = max(1, math.ceil((t1 - t0) / h - 1e-9))
     for step in range(n_steps):
         s_end = 1.0 if step < n_steps - 1 else (t1 - t0) / h - (n_steps - 1)
-        _low_series(r, rows, n, z, low)
+        _series(z, n, iw, freqs, h, big_k, big_c, dri, LOW, u, low)
         for col in range(n):
             az[col] = abs(z[col])
         bx, bv, ba, bd = 0.0, 0.0, 0.0, 0.0
         for col in range(n):
             bx += wb[0, col] * az[col]
             bv += wb[1, col] * az[col]
-            ba += wb[rows, col] * az[col]
-            if dri:
+        if fv != 0.0:  # the force maximum's event reads ẍ
+            for col in range(n):
+                ba += wb[rows, col] * az[col]
+        if dri:
+            for col in range(n):
                 bd += wb[3, col] * az[col]
+        # ẍ's series from ẋ's: (j + 1)·V_{j+1}/h
+        a0, a1, a2 = low[1, 1] / h, 2.0 * low[1, 2] / h, 3.0 * low[1, 3] / h
         # upper bounds over the step of x, F and δ: an extremum event that cannot beat the
         # largest value so far need not be located
         x_ub = low[0, 0] + abs(low[0, 1]) + abs(low[0, 2]) + bx
@@ -700,16 +706,20 @@ def _solve_mode(ctx, force, t0, t1, y, segment, ev, n_ev, best, work):
                     flag[e] = False
                     continue
             e_r0, e_r1, e_q, e_d = ev[e, 0], ev[e, 1], ev[e, 3], ev[e, 4]
-            c0 = _low_coefficient(low, 0, h, e_r0, e_r1, e_q, e_d) + ev[e, 2]
-            c1 = _low_coefficient(low, 1, h, e_r0, e_r1, e_q, e_d)
-            c2 = _low_coefficient(low, 2, h, e_r0, e_r1, e_q, e_d)
+            c0 = e_r0 * low[0, 0] + e_r1 * low[1, 0] + e_q * a0 + ev[e, 2]
+            c1 = e_r0 * low[0, 1] + e_r1 * low[1, 1] + e_q * a1
+            c2 = e_r0 * low[0, 2] + e_r1 * low[1, 2] + e_q * a2
+            if dri:
+                c0 += e_d * low[3, 0]
+                c1 += e_d * low[3, 1]
+                c2 += e_d * low[3, 2]
             bound = abs(e_r0) * bx + abs(e_r1) * bv + abs(e_q) * ba + abs(e_d) * bd
             flag[e] = _may_vanish(c0, c1, c2, bound, s_end)
             any_flag = any_flag or flag[e]
         have_series = False
         stop_sigma, stop_ev = math.inf, -1
         if any_flag:
-            _series(r, rows, n, z, ser)
+            _series(z, n, iw, freqs, h, big_k, big_c, dri, ORDER, u, ser)
             have_series = True
             n_found = 0
             for e in range(n_ev):
@@ -758,7 +768,7 @@ def _solve_mode(ctx, force, t0, t1, y, segment, ev, n_ev, best, work):
             t_step = t0 + h * (step + 1)
         else:
             if not have_series:
-                _series(r, rows, n, z, ser)
+                _series(z, n, iw, freqs, h, big_k, big_c, dri, ORDER, u, ser)
             for i in range(rows):
                 z[i] = horner(ser[i], ORDER, s_end)
             t_step = t1
@@ -1031,6 +1041,7 @@ def workspace(n_terms_max, n_freq_max, n_comp_max):
         np.zeros(n_ev),
         np.zeros(n_ev, dtype=np.int64),
         np.zeros((4, LOW + 2)),
+        np.zeros(n),
     )
     run = (
         np.zeros(n_sw, dtype=np.bool_),
