@@ -36,6 +36,8 @@ def run(samples: int = SAMPLES, workers: tuple[int, ...] = (1, 2)) -> dict:
     sizing = build_sizing(load_sizing(PROBLEM))
     model = robust_model(None)
     runs = {}
+    for simulator in ("batch", "reference"):  # first calls (the compiled kernel's cache load)
+        robust_study(sizing, DESIGN, model, samples=4, seed=1, simulator=simulator)
     plan = [(n, "batch") for n in workers] + [(1, "reference")]
     for n, simulator in plan:
         t0, c0 = time.perf_counter(), time.process_time()

@@ -91,8 +91,9 @@ def _record_rows(rec: _pulses.Record) -> np.ndarray:
     return rows
 
 
-def _shape_rows(leaf: _pulses.Pulse) -> np.ndarray:
-    """A shaped pulse between its corners, from its closed form (at most one sine each)."""
+def _shape_rows(leaf: _pulses.Pulse, comp: int, slots: dict[float, int]) -> list[tuple]:
+    """A shaped pulse between its corners, from its closed form (at most one sine each),
+    as rows; a new frequency takes the next slot of ``slots``."""
     corners = sorted(set(leaf.corners()))
     rows = []
     for a, b in zip(corners[:-1], corners[1:], strict=True):
@@ -105,8 +106,9 @@ def _shape_rows(leaf: _pulses.Pulse) -> np.ndarray:
         amp, omega, phase = sines[0] if sines else (0.0, 0.0, 0.0)
         if omega < 0.0:  # A·sin(−Ωt + φ) = −A·sin(Ωt − φ): one slot per |Ω|
             amp, omega, phase = -amp, -omega, -phase
-        rows.append((a, b, c0, c1, amp, omega, phase, 0.0, 0.0))
-    return np.array(rows, dtype=float).reshape(-1, K.P_COLS)
+        slot = slots.setdefault(omega, len(slots)) if amp != 0.0 else 0
+        rows.append((a, b, c0, c1, amp, omega, phase, slot, comp))
+    return rows
 
 
 def encode_pulse(pulse: _pulses.Pulse) -> Encoded:
@@ -115,25 +117,22 @@ def encode_pulse(pulse: _pulses.Pulse) -> Encoded:
     secondary_leaves: list = []
     _leaves(pulse, leaves, secondary_leaves)
     blocks, bounds, first_piece = [], [0], []
+    slots: dict[float, int] = {}
     for c, leaf in enumerate(leaves):
-        rows = _record_rows(leaf) if isinstance(leaf, _pulses.Record) else _shape_rows(leaf)
-        rows[:, K.P_COMP] = c
+        if isinstance(leaf, _pulses.Record):
+            rows = _record_rows(leaf)
+            rows[:, K.P_COMP] = c
+        else:
+            rows = np.array(_shape_rows(leaf, c, slots), dtype=float).reshape(-1, K.P_COLS)
         first_piece.append(bounds[-1])
         blocks.append(rows)
         bounds.append(bounds[-1] + len(rows))
     pieces = np.concatenate(blocks) if blocks else np.zeros((0, K.P_COLS))
-    freqs: list[float] = []
-    for row in pieces:
-        if row[K.P_A] == 0.0:
-            continue
-        if row[K.P_OM] not in freqs:
-            freqs.append(float(row[K.P_OM]))
-        row[K.P_SLOT] = freqs.index(row[K.P_OM])
     start = float(pulse.start)
     return Encoded(
         pieces=np.ascontiguousarray(pieces),
         comp=np.array(bounds, dtype=np.int64),
-        freqs=np.array(freqs, dtype=float),
+        freqs=np.array(sorted(slots, key=slots.__getitem__), dtype=float),
         t_init=min(0.0, start) if math.isfinite(start) else 0.0,
         delta_v=float(pulse.delta_v),
         secondaries=tuple(first_piece[i] for i in secondary_leaves),
