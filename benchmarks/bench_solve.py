@@ -36,14 +36,12 @@ import numpy as np
 from scipy.optimize import NonlinearConstraint, differential_evolution
 
 from seatopt.problem import build_sizing, load_sizing
-from seatopt.solve import (
-    _exact_case,
-    _free_variables,
-    _objective_value,
-    _values,
-    _violation,
-    solve,
-)
+from seatopt.sizing import solve
+from seatopt.sizing.exact import exact_case as _exact_case
+from seatopt.sizing.exact import objective_value as _objective_value
+from seatopt.sizing.exact import violation as _violation
+from seatopt.sizing.model import design_values as _values
+from seatopt.sizing.model import free_variables as _free_variables
 
 # DE's wall-clock budget per problem (a 6-variable problem with sequences would otherwise
 # run for hours here); a row stopped by it says so.

@@ -24,11 +24,18 @@ except PackageNotFoundError:  # running from a source tree without installation
 _LAZY_MODULES = ("batch", "bounds", "records")
 
 
-def __getattr__(name: str):
-    if name in _LAZY_MODULES:
-        import importlib
+# Loaded on first use too: the sizing solver imports CasADi.
+_LAZY_NAMES = {"solve": "sizing", "sizing": None}
 
+
+def __getattr__(name: str):
+    import importlib
+
+    if name in _LAZY_MODULES:
         return importlib.import_module(f"{__name__}.{name}")
+    if name in _LAZY_NAMES:
+        module = importlib.import_module(f"{__name__}.{_LAZY_NAMES[name] or name}")
+        return module if _LAZY_NAMES[name] is None else getattr(module, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
@@ -41,6 +48,8 @@ __all__ = [
     "seats",
     "units",
     "simulate",
+    "sizing",
+    "solve",
     "srs",
     "Trajectory",
     "Event",

@@ -82,12 +82,14 @@ def _print_summary(title: str, tr) -> None:
 
 def _cmd_solve(args: argparse.Namespace) -> int:
     from .problem import build_sizing, load_sizing
-    from .solve import solve
+    from .sizing import solve
+    from .sizing.pipeline import terminal_progress
 
     problem = load_sizing(args.problem)
     sizing = build_sizing(problem)
     opts = problem.options
-    result = solve(sizing, starts=opts.starts)
+    progress = terminal_progress if sys.stderr.isatty() and not args.json else None
+    result = solve(sizing, starts=opts.starts, progress=progress)
     summary = _result_json(result)
     if args.json:
         print(json.dumps(summary, indent=2))
@@ -121,7 +123,7 @@ def _result_json(result) -> dict:
 
 
 def _print_solution(title: str, sizing, result) -> None:
-    from .solve import worth_text
+    from .sizing import worth_text
 
     print(f"{title}\n")
     obj = result.objective or {}
@@ -188,7 +190,7 @@ def _print_diagnosis(diagnosis: dict | None) -> None:
 def _solution_plots(sizing, result, out: Path) -> list[str]:
     from .plots import time_history
     from .simulate import simulate
-    from .solve import _scenario_pulse
+    from .sizing.exact import scenario_pulse as _scenario_pulse
 
     written = []
     if not result.design:

@@ -386,7 +386,7 @@ def _exit_with(sentinel: int) -> None:
 # The modules a worker needs for a sizing point or a Monte Carlo sample: numpy, scipy and
 # CasADi with them (1-2 s to import by the machine's state, paid once by the fork server,
 # not per worker).
-_PRELOAD = ("seatopt.solve", "seatopt.pareto", "seatopt.robust")
+_PRELOAD = ("seatopt.sizing", "seatopt.pareto", "seatopt.robust")
 
 
 class Executor:

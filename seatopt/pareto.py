@@ -17,7 +17,7 @@ while the other is *limited* by a value ε swept over a range (``stroke`` throug
 
 Every other limit of the problem stays as the file gives it, except a peak limit on a
 plotted peak that is minimised (it would only cut the front off).  Each ε is one
-:func:`seatopt.solve.solve` of a :func:`dataclasses.replace` of the problem, and each
+:func:`seatopt.sizing.solve` of a :func:`dataclasses.replace` of the problem, and each
 point's coordinates are the *exact simulator's* figures of its design (the ones the solver
 verifies), not the NLP's.
 
@@ -27,7 +27,7 @@ The ε values increase, so a lower point (a tighter limit) has a design that mee
 higher point's limit as well: a feasible start.  The lowest point is solved from cold
 (the problem's ``options.starts`` starts); every further point starts from the design of
 the highest finished, verified point below it, with ``warm_starts`` starts (the
-neighbour's design first, see :func:`seatopt.solve.solve`).  With W workers a wave of W
+neighbour's design first, see :func:`seatopt.sizing.solve`).  With W workers a wave of W
 points moves up the range, each started from the best-placed finished point, so only one
 point is solved cold (more where the lowest points do not verify).  While worker
 processes start (:attr:`seatopt.executor.Executor.starting`, about 2 s of imports), this
@@ -61,7 +61,7 @@ No point is dropped.  Each carries a ``mark``:
   better in one (comparisons with a tolerance of 0.1 % of the front's span in each
   coordinate, so that round-off does not make a point dominate its twin);
 - ``unverified``, ``infeasible``, ``failed``: the solver's own status (see
-  :mod:`seatopt.solve`); such a point keeps its design and exact figures when it has them;
+  :mod:`seatopt.sizing`); such a point keeps its design and exact figures when it has them;
 - ``error``: the solve raised; the error text is kept.
 
 The limiting-performance bound of :mod:`seatopt.bounds` is drawn where the axes allow: the
@@ -88,7 +88,7 @@ from typing import Any
 import numpy as np
 
 from .problem import ProblemError, SizingProblem, build_sizing, load_sizing
-from .solve import FEASIBLE, Sizing, solve
+from .sizing import FEASIBLE, Sizing, solve
 from .units import G0, UnitError, parse
 
 __all__ = [
@@ -290,7 +290,7 @@ def _plain(value: Any) -> Any:
 
 def _seat_mass(sizing: Sizing, design: dict) -> float:
     # The solver's own evaluation of the mass model (one definition of the mass).
-    from .solve import _seat_mass as seat_mass
+    from .sizing.model import seat_mass
 
     return float(seat_mass(sizing, design))
 
@@ -303,7 +303,7 @@ def solve_point(sizing: Sizing, starts: int, start: dict | None = None) -> dict:
     sizing : Sizing
         The point's problem (:func:`variant`).
     starts : int
-        As :func:`seatopt.solve.solve`.
+        As :func:`seatopt.sizing.solve`.
     start : dict, optional
         A design {axis: {parameter: SI}} to start from (a neighbour's optimum).
 

@@ -422,7 +422,7 @@ def _read_toml(path: Path) -> dict:
 
 def _param(value: Any, key: str, where: str, mass: float):
     """A fixed SI value or a :class:`solve.Var` from a number, a string or {min, max}."""
-    from .solve import Var
+    from .sizing import Var
 
     dim = _PARAM_DIMENSION[key]
 
@@ -481,8 +481,8 @@ def _family(spec: FamilySpec, where: str, mass: float, source: str):
 
 def build_sizing(problem: SizingProblem):
     """The :class:`solve.Sizing` a sizing problem file describes."""
-    from .solve import FAMILIES, Axis, LoadCase, MassModel, Sizing
-    from .transcribe import Collocation, MultipleShooting
+    from .sizing import FAMILIES, Axis, LoadCase, MassModel, Sizing
+    from .sizing.transcribe import Collocation, MultipleShooting
 
     mass = problem.occupant.mass
     axes = []

@@ -33,7 +33,7 @@ from typing import Any
 import numpy as np
 
 from .problem import SizingProblem, build_sizing, load_sizing
-from .solve import Sizing, SizingResult, worth_text
+from .sizing import Sizing, SizingResult, worth_text
 from .units import G0
 
 __all__ = ["Block", "render_html", "render_markdown", "build_report", "register"]
@@ -228,7 +228,7 @@ def _pulse_words(pulse) -> str:
 
 
 def _problem_blocks(problem: SizingProblem, sizing: Sizing) -> list[Block]:
-    from .solve import Var
+    from .sizing import Var
 
     goal = (
         "the worst peak occupant deceleration over the load cases"
@@ -302,7 +302,7 @@ def _pulse_figure(sizing: Sizing, record: dict) -> bytes:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .solve import _scenario_pulse
+    from .sizing.exact import scenario_pulse as _scenario_pulse
 
     worst = [lc.get("worst_secondary_start_s") for lc in record.get("load_cases") or []]
     worst += [None] * (len(sizing.load_cases) - len(worst))

@@ -541,7 +541,7 @@ def robust_study(
 
     Parameters
     ----------
-    sizing : seatopt.solve.Sizing
+    sizing : seatopt.sizing.Sizing
         The problem (:func:`seatopt.problem.build_sizing`): axes with their limits, load
         cases, nominal occupant mass.
     design : dict
@@ -787,7 +787,7 @@ def _load_design(path: str, sizing) -> dict:
 
 
 def _solved_design(sizing, problem) -> dict:
-    from .solve import solve
+    from .sizing import solve
 
     opts = problem.options
     result = solve(sizing, starts=opts.starts)

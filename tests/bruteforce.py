@@ -41,7 +41,7 @@ from scipy.optimize import minimize_scalar
 
 from seatopt import pulses, seats
 from seatopt.simulate import simulate
-from seatopt.solve import Axis, LoadCase, Sizing, Var
+from seatopt.sizing import Axis, LoadCase, Sizing, Var
 
 __all__ = [
     "Best",
@@ -179,13 +179,15 @@ def _capacity(axis: Axis, seat: seats.ForceLaw) -> float:
     """Energy the seat can absorb beyond its elastic limit (J), from the law's parameters.
 
     Crushable: F_c·(S − F_c/k), the crush force over the stroke beyond the elastic onset.
-    Elastic–plastic with a break stroke x_b: F_p·(x_b − x_d) + ½h·(x_b − x_d)².  Otherwise 0
-    (a seat that never breaks has no finite capacity to pay for).
+    Elastic–plastic: F_p·(x_e − x_d) + ½h·(x_e − x_d)² to x_e, the break stroke or, for a
+    seat that never breaks, the stroke limit less the slack (docs/problem-format.md).
+    Otherwise 0.
     """
     if axis.law == "crushable":
         return seat.crush_force * (seat.stroke - seat.crush_force / seat.k)
-    if axis.law == "elastic-plastic" and math.isfinite(seat.break_at):
-        run = seat.break_at - seat.strength / seat.k
+    if axis.law == "elastic-plastic":
+        end = seat.break_at if math.isfinite(seat.break_at) else axis.stroke_limit - axis.slack
+        run = max(end - seat.strength / seat.k, 0.0)
         return seat.plateau * run + 0.5 * seat.hardening * run**2
     return 0.0
 

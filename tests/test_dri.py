@@ -77,7 +77,7 @@ def test_vertical_absorber_with_a_dri_limit_against_a_scan():
     from seatopt.dri import dri as dri_of
     from seatopt.problem import build_sizing, load_sizing
     from seatopt.simulate import simulate
-    from seatopt.solve import solve
+    from seatopt.sizing import solve
 
     m = 90.718474
     sizing = build_sizing(load_sizing("problems/min-mass-vertical-crushable.toml"))

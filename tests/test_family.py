@@ -7,7 +7,7 @@ import pytest
 from seatopt import pulses, seats
 from seatopt.family import StrengthFamily
 from seatopt.simulate import simulate
-from seatopt.solve import Axis, LoadCase, Sizing, Var, solve
+from seatopt.sizing import Axis, LoadCase, Sizing, Var, solve
 
 M, G = 90.718474, 9.80665
 F_TESTED = np.array([4.0, 6.0, 9.0, 12.0, 16.0, 21.0, 28.0])

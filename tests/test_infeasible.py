@@ -3,7 +3,7 @@
 import numpy as np
 
 from seatopt import pulses
-from seatopt.solve import Axis, LoadCase, Sizing, Var, solve
+from seatopt.sizing import Axis, LoadCase, Sizing, Var, solve
 
 M = 90.718474
 G = 9.80665

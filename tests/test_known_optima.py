@@ -22,8 +22,8 @@ from scipy.optimize import brentq
 
 from seatopt import pulses, seats
 from seatopt.simulate import simulate
-from seatopt.solve import Axis, LoadCase, MassModel, Sizing, Var, solve
-from seatopt.transcribe import Collocation
+from seatopt.sizing import Axis, LoadCase, MassModel, Sizing, Var, solve
+from seatopt.sizing.transcribe import Collocation
 
 M = 90.718474  # kg, the report's 200 lb passenger
 G = 9.80665

@@ -13,7 +13,7 @@ import pytest
 
 from seatopt import pareto, pulses
 from seatopt.executor import Checkpoint, Executor
-from seatopt.solve import Axis, LoadCase, Sizing, Var
+from seatopt.sizing import Axis, LoadCase, Sizing, Var
 
 M = 90.718474
 G = 9.80665

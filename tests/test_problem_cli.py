@@ -126,7 +126,7 @@ def test_sizing_file_builds_the_problem(tmp_path):
     """Bounds in g are multiples of the occupant's weight; the vertical axis defaults to the
     report's 20 g tolerance; the stroke limit is read with its unit."""
     from seatopt.problem import build_sizing, load_sizing
-    from seatopt.solve import Var
+    from seatopt.sizing import Var
 
     path = _write(tmp_path, SIZING.format(lo="5 g"))
     sizing = build_sizing(load_sizing(path))
@@ -187,12 +187,12 @@ def test_cli_solve_interrupted_exits_130(tmp_path, capsys, monkeypatch):
     """Ctrl-C (KeyboardInterrupt out of the solve, see seatopt.interrupt) ends `seatopt
     solve` with the shell's status for SIGINT, 128 + 2, a one-line message and no
     traceback; a single solve has nothing finished to write."""
-    import seatopt.solve
+    import seatopt.sizing
 
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(seatopt.solve, "solve", interrupted)
+    monkeypatch.setattr(seatopt.sizing, "solve", interrupted)
     out = tmp_path / "out"
     code = main(["solve", "problems/min-peak-transport-80.toml", "--out", str(out)])
     assert code == 130

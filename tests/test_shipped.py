@@ -32,7 +32,7 @@ import pytest
 from bruteforce import brute_force
 
 from seatopt.problem import build_sizing, load_sizing
-from seatopt.solve import solve
+from seatopt.sizing import solve
 
 PROBLEMS = Path(__file__).resolve().parent.parent / "problems"
 G = 9.80665

@@ -6,7 +6,9 @@ import pytest
 
 from seatopt import seats
 from seatopt.problem import build_sizing, load_sizing
-from seatopt.solve import _free_variables, _seat_mass, _values
+from seatopt.sizing.model import design_values as _values
+from seatopt.sizing.model import free_variables as _free_variables
+from seatopt.sizing.model import seat_mass as _seat_mass
 
 M, G = 90.718474, 9.80665
 
@@ -49,3 +51,25 @@ def test_nlp_mass_objective_equals_the_mass_model_closed_form():
         assert _seat_mass(sizing, _values(sizing, free, point)) == pytest.approx(
             expected, rel=1e-9
         )
+
+
+def test_an_elastic_plastic_seat_without_a_break_stroke_pays_for_its_stroke():
+    """A seat that never breaks absorbs beyond its elastic limit until it meets the stroke
+    limit S (less the slack): its absorber is priced at that capacity, F·(S − F/k) for a
+    flat plateau, over the specific energy (here 20 kJ/kg), beside 0.3 kg/kN·F and 2 kg."""
+    from seatopt import pulses
+    from seatopt.sizing import Axis, LoadCase, MassModel, Sizing, Var
+
+    axis = Axis("longitudinal", "elastic-plastic",
+                {"strength": Var(5e3, 3e4), "natural_frequency": 12.0}, stroke_limit=0.3048)
+    sizing = Sizing(
+        axes=(axis,), load_cases=(LoadCase("c", "longitudinal", pulses.cfr_562(25, 2)),),
+        mass=M, objective="mass", mass_model=MassModel(base=2.0, per_strength=3e-4, sea=2e4),
+    )  # fmt: skip
+    free = _free_variables(sizing)
+    for point in (0.2, 0.7):
+        values = _values(sizing, free, np.array([point]))
+        f = values["longitudinal"]["strength"]
+        k = (2 * np.pi * 12.0) ** 2 * M
+        expected = 2.0 + 3e-4 * f + f * (0.3048 - f / k) / 2e4
+        assert _seat_mass(sizing, values) == pytest.approx(expected, rel=1e-12)

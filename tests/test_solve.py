@@ -12,24 +12,11 @@ from bruteforce import brute_force
 
 from seatopt import pulses
 from seatopt.problem import build_sizing, load_sizing
-from seatopt.solve import (
-    _NLP,
-    Axis,
-    LoadCase,
-    Sizing,
-    Var,
-    _axis_problems,
-    _edge_level,
-    _exact_row,
-    _first_edge,
-    _Free,
-    _free_variables,
-    _IterationCap,
-    _run,
-    _scenarios,
-    _values,
-    solve,
-)
+from seatopt.sizing import Axis, LoadCase, Sizing, Var, solve
+from seatopt.sizing.exact import exact_row, reference_run
+from seatopt.sizing.model import design_values, free_variables
+from seatopt.sizing.nlp import NLP, _IterationCap, scenarios
+from seatopt.sizing.pipeline import _axis_problems
 
 M = 90.718474
 G = 9.80665
@@ -129,84 +116,23 @@ def test_second_deceleration_nlp_at_a_fixed_design_matches_the_exact_run():
     (18.8 g, 23.6 Hz)."""
     sizing = build_sizing(load_sizing(PROBLEMS / "min-mass-three-axis.toml"))
     sub = _axis_problems(sizing)[0]
-    free = _free_variables(sub)
+    free = free_variables(sub)
     s = np.array([0.34, 0.75])
-    _, _, _, exact = _exact_row(sub, free, s, 5)
-    nlp = _NLP(sub, free, _scenarios(sub, exact), {}, None, (s, s))
+    exact = exact_row(sub, free, s, refine=False).exact
+    nlp = NLP(sub, free, scenarios(sub, exact), {}, None, (s, s))
     w0 = nlp.guess(s)
     # The start settled onto the NLP's model, all three chained windows (one with a
     # moving cut): defects at Newton's tolerance, not the exact samples' misfit.
     assert max(nlp._defect(w0, 5e-3, k) for k in range(len(nlp.trajs))) < 1e-8
     w, stats = nlp.solve(w0)
     assert stats["return_status"] == "Solve_Succeeded"
-    run = _run(sub, _values(sub, free, s), sub.load_cases[0], None)
+    run = reference_run(sub, design_values(sub, free, s), sub.load_cases[0], None)
     turn = min((e.t for e in run.events if e.kind == "unloading"), key=lambda t: abs(t - 0.16))
     assert abs(nlp.starts(w)[1] - turn) < 1e-4
     assert abs(nlp.figures(w)[0][0] - run.max_stroke) < 1e-3
     w, _ = nlp.narrow(w)
     assert abs(nlp.starts(w)[1] - turn) < 1e-4
     assert abs(nlp.figures(w)[0][0] - run.max_stroke) < 2e-4
-
-
-def _counted(margin):
-    """A ``fits`` for :func:`_edge_level` from a margin function, counting its calls."""
-    calls = []
-
-    def fits(level):
-        calls.append(level)
-        return margin(level), level  # the "row" is the level itself
-
-    return fits, calls
-
-
-# The stroke margin of the three-axis seat's longitudinal axis at 0.75 of its frequency
-# range, against the strength level: exact runs at steps of 0.01 (session 5).
-_LEVELS = np.linspace(0.25, 0.55, 31)
-_MARGINS = np.array(
-    [2.1061, 2.0086, 1.9145, 1.8216, 1.7272, 1.627, 1.5149, 1.3835, 1.2223, 0.9921, 0.6069]
-    + [0.3652, 0.4766, 0.773, 0.9242, 0.9881, 1.012, 1.0134, 1.0023, 0.9842, 0.9621]
-    + [0.9375, 0.9114, 0.8842, 0.8562, 0.8277, 0.7988, 0.7698, 0.7405, 0.7111, 0.6816]
-)
-
-
-def test_edge_level_keeps_the_lower_of_two_crossings():
-    """The measured margin above (linear between the samples, continued linearly beyond
-    them) fits from its lowest crossing, at 0.34 + 0.01 (0.9921 − 0.99) / (0.9921 − 0.6069)
-    = 0.340055, to 0.40, and above 0.435, not between.  The edge must be the lowest
-    crossing, the least force that fits (mass grows with the force): the level found
-    within the 0.5 % band of the margin below the target (margin in [0.985, 0.99]), in
-    the lower fitting range, and in no more runs than the scan in eighths plus secants
-    it replaced (11-12; this steep crossing takes 11).  Secants straight from the
-    halving bracket [0.25, 0.5] converge to the upper crossing near 0.435 instead (0.437
-    measured with no bisections): the bisections are what this tests."""
-
-    def margin(level):
-        slope_lo = (_MARGINS[1] - _MARGINS[0]) / 0.01
-        slope_hi = (_MARGINS[-1] - _MARGINS[-2]) / 0.01
-        if level < _LEVELS[0]:
-            return _MARGINS[0] + slope_lo * (level - _LEVELS[0])
-        if level > _LEVELS[-1]:
-            return _MARGINS[-1] + slope_hi * (level - _LEVELS[-1])
-        return float(np.interp(level, _LEVELS, _MARGINS))
-
-    fits, calls = _counted(margin)
-    level = _edge_level(fits, target=0.99)
-    assert 0.340055 <= level < 0.3402  # the lower crossing's 0.5 % band ends at 0.340184
-    assert 0.985 <= margin(level) <= 0.99
-    assert len(calls) <= 11
-
-
-def test_edge_level_at_the_ends_of_the_range():
-    """Level 1 overruns: no edge design (None), after at most two runs (0.5, then 1).
-    Even level 0 fits: level 0 is the edge (the weakest seat of the box)."""
-    fits, calls = _counted(lambda level: 1.2)
-    assert _edge_level(fits, target=0.99) is None
-    assert calls == [0.5, 1.0]
-    fits, _ = _counted(lambda level: 0.5)
-    assert _edge_level(fits, target=0.99) == 0.0
-    # Only level 1 fits the stroke, with less room than the target: it is the edge.
-    fits, _ = _counted(lambda level: 0.995 if level == 1.0 else 1.2)
-    assert _edge_level(fits, target=0.99) == 1.0
 
 
 def test_iteration_cap_stops_ipopt_at_the_armed_iteration():
@@ -230,79 +156,6 @@ def test_iteration_cap_stops_ipopt_at_the_armed_iteration():
     solver(x0=np.full(10, -1.2), lbg=-1e3, ubg=1e3, p=0.0)
     assert solver.stats()["return_status"] == "User_Requested_Stop"
     assert solver.stats()["iter_count"] == 20
-
-
-def _rows(objectives, s):
-    """Edge-profile rows (violation, objective, s, exact) of feasible designs."""
-    return [(0.0, o, np.array(x), None) for o, x in zip(objectives, s, strict=True)]
-
-
-def test_first_edge_takes_a_far_better_edge_design():
-    """The edge profiles measured on three shipped problems (exact objectives at the
-    start sweep, s = [force, frequency]); the rule of :func:`_first_edge`: the top row
-    unless an eligible row (feasible, force above 0, frequency above the softest level
-    0.05) is more than 5 % better.
-
-    - three-axis, second deceleration (kg): 3.874 is 7.6 % below 4.191, eligible: row 1;
-    - cargo 130 ft/s (g): the best, 11.106, is 0.5 % below 11.166: the top, row 0;
-    - duplex (g): 14.09 is 32 % below 20.65 but on the softest level (0.05), and the
-      zero-preload rows are not on the edge: none is eligible, row 0.
-    """
-    freq = _Free("a", "natural_frequency", Var(1.0, 10.0))
-    free = [_Free("a", "strength", Var(1.0, 2.0)), freq]
-    three_axis = _rows(
-        [4.19133, 3.87358, 3.98070, 4.20520],
-        [[0.4065, 1.0], [0.3401, 0.75], [0.4115, 0.5], [0.5126, 0.25]],
-    )
-    assert _first_edge(free, three_axis) == 1
-    cargo = _rows(
-        [11.16610, 11.10611, 11.10793, 11.57073, 14.25573],
-        [[0.2756, 1.0], [0.2733, 0.5], [0.2734, 0.75], [0.2912, 0.25], [0.3945, 0.05]],
-    )
-    assert _first_edge(free, cargo) == 0
-    free = [_Free("a", "preload", Var(0.0, 1.0)), freq]
-    duplex = _rows(
-        [20.65378, 14.08956, 18.96024, 20.73112, 20.88258],
-        [[0.0, 1.0], [0.0665, 0.05], [0.0, 0.25], [0.0, 0.5], [0.0, 0.75]],
-    )
-    assert _first_edge(free, duplex) == 0
-    # An infeasible top design keeps its place: the rule ranks feasible designs only.
-    assert _first_edge(free, [(1e-3, *three_axis[0][1:]), *three_axis[1:]]) == 0
-
-
-def test_first_edge_softest_level_with_two_shape_parameters():
-    """With two non-force parameters the profile's levels are (1.0, 0.5, 0.1): the
-    softest is 0.1, not the single parameter's 0.05.  Synthetic rows, s = [force,
-    frequency, plateau]: a design 20 % better with its frequency at 0.1 hugs that bound
-    and is not eligible (row 0); one 10 % better at (0.5, 0.5) is (row 2)."""
-    free = [
-        _Free("a", "strength", Var(1.0, 2.0)),
-        _Free("a", "natural_frequency", Var(1.0, 10.0)),
-        _Free("a", "plateau", Var(1.0, 2.0)),
-    ]
-    rows = _rows([10.0, 8.0], [[0.3, 1.0, 1.0], [0.3, 0.1, 1.0]])
-    assert _first_edge(free, rows) == 0
-    rows += _rows([9.0], [[0.3, 0.5, 0.5]])
-    assert _first_edge(free, rows) == 2
-
-
-def test_edge_level_where_the_weaker_designs_cannot_be_simulated():
-    """Below level 0.2 no design can be simulated (``fits`` gives None, as for a corner
-    where the break lies inside the elastic range); above it the margin is 0.1/level,
-    which would reach the target only at 0.101.  The edge is then the least level that
-    can be simulated, to the bracket's resolution: the scan brackets [0.125, 0.25], the
-    two bisections leave [0.1875, 0.21875], and the 8 bisections that follow (no margin
-    at lo to draw a secant from) narrow it by 2^8, to 1.2e-4."""
-
-    def margin(level):
-        return None if level < 0.2 else 0.1 / level
-
-    def fits(level):
-        m = margin(level)
-        return None if m is None else (m, level)
-
-    level = _edge_level(fits, target=0.99)
-    assert 0.2 <= level <= 0.2 + 0.03125 / 2**8
 
 
 @pytest.mark.usefixtures("default_sigint")

@@ -9,7 +9,7 @@ import pytest
 
 from seatopt import pulses, seats
 from seatopt.simulate import simulate
-from seatopt.transcribe import Collocation, MultipleShooting, Scenario, mesh, transcribe
+from seatopt.sizing.transcribe import Collocation, MultipleShooting, Scenario, mesh, transcribe
 
 M = 90.718474
 G = 9.80665

@@ -349,7 +349,7 @@ def worst_case(
     figures = [FIGURES.get(f) for f in of]
     if not of or None in figures:
         raise ValueError(f"batch.worst_case: figures must be among {list(FIGURES)}, got {of!r}")
-    ctx = _Context(seat, pulse, mass, weight, v0, g, "dri" in of)
+    ctx = _Context([seat], pulse, mass, weight, v0, g, "dri" in of)
     grid, step = ctx.grid(budget)
     res = ctx.run(grid)
     broke, bottomed = bool(np.any(res.broke)), bool(np.any(res.bottomed))
@@ -376,7 +376,7 @@ def worst_case(
 
 
 def sweep(
-    seat: ForceLaw,
+    seat: Any,
     pulse: _pulses.Composite,
     starts: Any,
     mass: Any = _MASS,
@@ -385,11 +385,12 @@ def sweep(
     g: float = G0,
     dri: bool = False,
 ) -> BatchResult:
-    """Runs of one seat through a composite pulse with its secondaries moved to ``starts``.
+    """Runs of seats through a composite pulse with its secondaries moved to ``starts``.
 
     Parameters
     ----------
-    seat : ForceLaw
+    seat : ForceLaw or sequence of them
+        One seat, or D seats each run at every start.
     pulse : Composite
     starts : array-like
         Secondary start times (s): shape (N,) for a pulse with one secondary, (N, S) for S.
@@ -398,8 +399,9 @@ def sweep(
     Returns
     -------
     BatchResult
-        Of shape (N,): run i has the secondaries starting at ``starts[i]``, the pulse being
-        otherwise the same (``pulse.with_secondary_start(*starts[i])``).
+        Of shape (N,) for one seat, (D, N) for D: run [d, i] is seat d with the
+        secondaries starting at ``starts[i]``, the pulse being otherwise the same
+        (``pulse.with_secondary_start(*starts[i])``).
     """
     if not isinstance(pulse, _pulses.Composite) or not pulse.secondaries:
         raise ValueError("batch.sweep: the pulse must be a composite with secondaries")
@@ -412,7 +414,10 @@ def sweep(
             f"batch.sweep: starts must be finite, of shape (N,) or (N, {n_sec}) for this "
             f"pulse's {n_sec} secondaries, got shape {np.shape(starts)}"
         )
-    return _Context(seat, pulse, mass, weight, v0, g, dri).run(at)
+    many = isinstance(seat, list | tuple | np.ndarray)
+    ctx = _Context(list(seat) if many else [seat], pulse, mass, weight, v0, g, dri)
+    res = ctx.run(at, every_seat=True)
+    return res if many else res.row(0)
 
 
 def _local_maxima(values: np.ndarray) -> list[tuple]:
@@ -437,11 +442,11 @@ def _local_maxima(values: np.ndarray) -> list[tuple]:
 
 
 class _Context:
-    """One seat, occupant and composite pulse, encoded once; runs at shifted starts."""
+    """Seats, an occupant and a composite pulse, encoded once; runs at shifted starts."""
 
-    def __init__(self, seat, pulse: _pulses.Composite, mass, weight, v0, g, dri):
+    def __init__(self, seats: list, pulse: _pulses.Composite, mass, weight, v0, g, dri):
         self.code = _encode_checked(pulse)
-        self.seat = encode_seat(seat)
+        self.seats = [encode_seat(s) for s in seats]
         self.mass = parse(mass, "mass", "mass")
         self.v0 = parse(v0, "velocity", "v0")
         self.g_w = g if weight else 0.0
@@ -465,15 +470,17 @@ class _Context:
         mesh = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1)
         return mesh, step
 
-    def run(self, starts: np.ndarray) -> BatchResult:
-        """Runs at the secondary starts ``starts`` (..., S)."""
+    def run(self, starts: np.ndarray, every_seat: bool = False) -> BatchResult:
+        """Runs of the first seat at the secondary starts ``starts`` (..., S), or of every
+        seat at each (shape (seats, ...))."""
         flat = starts.reshape(-1, starts.shape[-1])
-        n = flat.shape[0]
+        n_seats = len(self.seats) if every_seat else 1
+        n = flat.shape[0] * n_seats
         self.runs += n
         movable = np.array([self.code.secondaries], dtype=np.int64)
         out = _kernel_runs(
-            [self.seat],
-            np.zeros(n, dtype=np.int64),
+            self.seats[:n_seats],
+            np.repeat(np.arange(n_seats, dtype=np.int64), flat.shape[0]),
             [self.code],
             np.zeros(n, dtype=np.int64),
             np.full(n, self.mass),
@@ -481,9 +488,10 @@ class _Context:
             np.full(n, self.v0),
             self.dri,
             movable,
-            flat - self.starts0,
+            np.tile(flat - self.starts0, (n_seats, 1)),
         )
-        return _result(out, starts.shape[:-1], np.full(n, self.g), self.dri)
+        shape = ((n_seats,) if every_seat else ()) + starts.shape[:-1]
+        return _result(out, shape, np.full(n, self.g), self.dri)
 
     def refine(self, centre: np.ndarray, step: np.ndarray, field: str):
         """Nested grids about a sampled maximum down to _START_TOL: (starts, value,

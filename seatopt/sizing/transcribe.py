@@ -26,10 +26,10 @@ from functools import cache
 import casadi as ca
 import numpy as np
 
-from .backend import Smooth
-from .dri import OMEGA, ZETA
-from .pulses import Pulse
-from .seats import ForceLaw
+from ..backend import Smooth
+from ..dri import OMEGA, ZETA
+from ..pulses import Pulse
+from ..seats import ForceLaw
 
 __all__ = ["Collocation", "MultipleShooting", "Scenario", "TrajectoryNLP", "transcribe", "mesh"]
 

@@ -1,0 +1,93 @@
+"""A short exact descent from the best screened designs, all at once on the batch simulator.
+
+A screened design is a random point of the box: its objective says little about the basin
+it lies in, since the optimum usually sits on the edge of the feasible set (the least force
+that fits the stroke), which random points rarely touch.  Each of the best
+:data:`COUNT` screened designs is therefore moved by a compass search on the exact figures:
+each round tries a step of its current size along ± every free parameter, keeps the best
+move that improves the ranking (feasible with a lower objective, or less violation), and
+halves the step where none does; every candidate's trial designs go through the batch
+simulator together.  The descended designs rank the basins; the NLP finishes each.
+
+The screen and the descent read a worst-timing case's figures off a sweep of the
+secondary's start (:data:`seatopt.sizing.screen.SCREEN_STEP`), so a descended design on
+the edge of the feasible set may exceed a limit at its true worst start.
+:func:`repair` moves it back, along the segment to the nearest design that holds at its
+true worst start, by bisection on the exact figures.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .exact import FEASIBLE, Row, exact_row
+from .model import Free, Sizing
+from .screen import evaluate
+
+__all__ = ["descend", "repair", "COUNT", "ROUNDS"]
+
+COUNT = 12  # screened designs descended
+ROUNDS = 24  # compass rounds: moves and halvings of a step of 1/8 of the box, to 1/2^15
+_FIRST_STEP = 0.125
+_LAST_STEP = 2.0**-15
+
+
+def descend(problem: Sizing, free: list[Free], rows: list[Row]) -> list[Row]:
+    """The best :data:`COUNT` rows descended (see the module docstring), with every other
+    row, ranked again."""
+    if not rows or not free:
+        return rows
+    current = list(rows[:COUNT])
+    steps = np.full(len(current), _FIRST_STEP)
+    n = len(free)
+    moves = np.vstack([np.eye(n), -np.eye(n)])
+    for _ in range(ROUNDS):
+        active = [i for i in range(len(current)) if steps[i] > _LAST_STEP]
+        if not active:
+            break
+        trials = np.vstack(
+            [np.clip(current[i].s + steps[i] * moves, 0.0, 1.0) for i in active]
+        )
+        tried = evaluate(problem, free, trials)
+        by_point = {tuple(r.s): r for r in tried}
+        for k, i in enumerate(active):
+            block = trials[k * 2 * n : (k + 1) * 2 * n]
+            options = [by_point[tuple(p)] for p in block if tuple(p) in by_point]
+            best = min(options, key=lambda r: r.key, default=None)
+            if best is not None and best.key < current[i].key:
+                current[i] = best
+            else:
+                steps[i] /= 2.0
+    out = current + list(rows[COUNT:])
+    out.sort(key=lambda r: r.key)
+    return out
+
+
+REPAIR_STEPS = 12  # bisections of the segment: 1/4096 of it
+
+
+def repair(problem: Sizing, free: list[Free], candidate: Row, rows: list[Row]) -> Row | None:
+    """``candidate`` as it is if it holds at its true worst start (exact figures), else the
+    design nearest to it on the segment to the nearest screened design that holds there
+    (bisection to 1/2^:data:`REPAIR_STEPS` of the segment); None if neither exists."""
+    exact = exact_row(problem, free, candidate.s)
+    if exact is None:
+        return None
+    if exact.violation <= FEASIBLE:
+        return exact
+    roomy = [r for r in rows if r.violation <= FEASIBLE and r.excess < -1e-2]
+    roomy.sort(key=lambda r: float(np.max(np.abs(r.s - candidate.s))))
+    for anchor in roomy[:8]:
+        inside = exact_row(problem, free, anchor.s)
+        if inside is None or inside.violation > FEASIBLE:
+            continue
+        lo, hi = 0.0, 1.0  # the segment from the anchor (holds) to the candidate (does not)
+        for _ in range(REPAIR_STEPS):
+            mid = 0.5 * (lo + hi)
+            trial = exact_row(problem, free, anchor.s + mid * (candidate.s - anchor.s))
+            if trial is not None and trial.violation <= FEASIBLE:
+                lo, inside = mid, trial
+            else:
+                hi = mid
+        return inside
+    return None

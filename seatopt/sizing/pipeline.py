@@ -1,0 +1,243 @@
+"""The sizing solver: a short pipeline of named stages.
+
+1. **Screen** (:mod:`.screen`): a space-filling sample of the whole design box, every design
+   simulated exactly on the batch simulator, its worst secondary start swept.
+2. **Descent** (:mod:`.descent`): a short exact compass search from the best screened
+   designs, so that they rank by the basin they lie in, not by where the sample fell.
+3. **Basins** (:mod:`.basins`): the best descended designs that lie apart from each other.
+4. **Local solves** (:mod:`.local`): from each basin's design, the NLP (CasADi, IPOPT) with
+   the worst-timing exchange, exact verification at the true worst start and back-off.
+5. **Certify** (:mod:`.certify`): ``optimal`` only for a verified answer that no screened
+   feasible design beats by more than 0.1 %; ``local`` where one does (it is named), or
+   where the NLP's answers failed the exact check and the answer is the best screened
+   design that passes it; ``infeasible`` where no seat meets the limits; ``unverified``
+   where nothing found passes the exact check.
+
+A problem whose load cases load several axes is solved axis by axis (the axes share no
+parameter, so the sub-problems' optima are the optimum).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import replace
+
+from .basins import basins
+from .certify import MARGIN, diagnosis, failed, result, unsolved
+from .descent import descend, repair
+from .exact import FEASIBLE, exact_row
+from .local import better, from_start
+from .model import Sizing, SizingResult, free_variables, scaled
+from .screen import screen
+
+__all__ = ["solve"]
+
+
+TIME_BUDGET_S = 3.0
+"""Wall time the local solves may take by default (IPOPT stops at it), shared by the axes
+of a problem that loads several."""
+
+
+def solve(
+    problem: Sizing,
+    starts: int = 3,
+    max_rounds: int = 6,
+    verbose: bool = False,
+    start: dict | None = None,
+    progress: Callable[[str], None] | None = None,
+    time_budget: float = TIME_BUDGET_S,
+) -> SizingResult:
+    """Size the seat (see the module docstring).
+
+    Parameters
+    ----------
+    problem : Sizing
+    starts : int
+        Local solves: from at most this many basins (the ``start`` design, if given,
+        being the first).  With ``start`` and ``starts=1`` the screen is skipped: one local
+        solve from the given design (a Pareto point warm-started from its neighbour).
+    max_rounds : int
+        Exchange and back-off rounds of a local solve.
+    verbose : bool
+        Print each local round.
+    start : dict, optional
+        A design {axis: {parameter: SI value}} to start from; parameters that are not
+        free are ignored, missing ones take the middle of their bounds.
+    progress : callable, optional
+        Called with a line per stage (the command line prints them on a terminal).
+    time_budget : float
+        Wall time (s) the local solves may take (an axis of several gets the budget left
+        over the axes left); past it none starts and IPOPT stops, and the answer is the
+        best verified design so far.
+
+    Returns
+    -------
+    SizingResult
+    """
+    t_start = time.perf_counter()
+    if len({c.axis for c in problem.load_cases}) > 1:
+        subs = _axis_problems(problem)
+        parts = []
+        for k, sub in enumerate(subs):  # the budget left, shared by the axes left
+            left = time_budget - (time.perf_counter() - t_start)
+            share = max(left / (len(subs) - k), 0.25 * time_budget / len(subs))
+            parts.append(solve(sub, starts, max_rounds, verbose, start, progress, share))
+        return _combine(problem, parts, t_start)
+    say = progress or (lambda _line: None)
+    free = free_variables(problem)
+    first = None if start is None else exact_row(problem, free, scaled(free, start))
+    rows = [] if (first is not None and starts <= 1) else screen(problem, free)
+    if rows:
+        feasible = sum(r.violation <= FEASIBLE for r in rows)
+        say(f"screen: {len(rows)} designs, {feasible} feasible, best {_fmt(problem, rows[0])}")
+        rows = descend(problem, free, rows)
+        say(f"descent: best {_fmt(problem, rows[0])}")
+    seeds = ([first] if first is not None else []) + basins(rows, starts)
+    seeds = seeds[: max(starts, 1)]
+    if not seeds:
+        return failed(problem, "no design in the box could be simulated", t_start)
+    if seeds[0].violation > FEASIBLE and any(a.peak_limit is not None for a in problem.axes):
+        # Not even the best design found holds: ask the physical limit (two LPs per load
+        # case) whether any seat at all could meet the tolerances.
+        why = diagnosis(problem, seeds[0].exact)
+        if why["no_seat_can"]:
+            cand = unsolved(problem, free, seeds[0], "no seat can meet the tolerance")
+            return result(problem, free, cand, rows, t_start, 0, why)
+    best = _local_solves(problem, free, seeds, max_rounds, verbose, say, time_budget)
+    exact = _best_exact(problem, free, rows)
+    if exact is not None and (
+        best is None or not best["verified"] or exact.objective < best["objective"] * (1 - MARGIN)
+    ):
+        why = "the best descended design, exact at the worst start: no local solve beat it"
+        best = unsolved(problem, free, exact, why)
+        best["verified"] = True
+    if best is None:
+        return failed(problem, "IPOPT failed from every start", t_start)
+    return result(problem, free, best, rows, t_start, len(seeds))
+
+
+def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dict | None:
+    """The best candidate of the local solves from ``seeds`` within the time budget."""
+    deadline = time.perf_counter() + budget
+    best, gain = None, 0.0
+    for k, seed in enumerate(seeds):
+        if time.perf_counter() > deadline:
+            say(f"time budget of {budget:g} s spent: basins {k + 1} to {len(seeds)} not solved")
+            break
+        if not _worth(seed, best, gain):
+            say(f"basin {k + 1} of {len(seeds)} skipped: its start is worse than the answer by "
+                "more than a local solve has gained")  # fmt: skip
+            continue
+        cand = from_start(problem, free, seed.s, seed.exact, max_rounds, verbose, deadline)
+        if cand is None:
+            continue
+        say(f"local solve {k + 1} of {len(seeds)}: {_cand_text(problem, cand)}")
+        if cand["verified"] and seed.violation <= FEASIBLE:
+            gain = max(gain, (seed.objective - cand["objective"]) / abs(seed.objective))
+        if best is None or better(cand, best):
+            best = cand
+    return best
+
+
+def _worth(seed, best: dict | None, gain: float) -> bool:
+    """Whether a basin's start deserves a local solve: while no answer has verified, always;
+    then only a feasible start whose objective, improved by the largest relative gain a
+    local solve of this problem has made over its own start, would beat the answer."""
+    if best is None or not best["verified"]:
+        return True
+    if seed.violation > FEASIBLE:
+        return False
+    return seed.objective * (1.0 - gain) < best["objective"]
+
+
+def _best_exact(problem: Sizing, free, rows):
+    """The best of the first few distinct descended designs, each made to hold at its true
+    worst start (:func:`seatopt.sizing.descent.repair`), or None."""
+    found = [r for r in (repair(problem, free, c, rows) for c in basins(rows, 3)) if r is not None]
+    return min(found, key=lambda r: r.key, default=None)
+
+
+def _fmt(problem: Sizing, row) -> str:
+    unit = "g" if problem.objective == "peak_g" else "kg"
+    if row.violation > FEASIBLE:
+        return f"violates its limits by {100 * row.violation:.2g} %"
+    return f"{row.objective:.5g} {unit}"
+
+
+def _cand_text(problem: Sizing, cand: dict) -> str:
+    unit = "g" if problem.objective == "peak_g" else "kg"
+    state = "verified" if cand["verified"] else "not verified"
+    ipopt = cand["stats"]["return_status"]
+    return f"{cand['objective']:.6g} {unit}, {state} ({ipopt})"
+
+
+def terminal_progress(line: str) -> None:
+    """Print a stage line to stderr (the command line's ``progress`` on a terminal)."""
+    print(f"  {line}", file=sys.stderr, flush=True)
+
+
+def _axis_problems(problem: Sizing) -> list[Sizing]:
+    """One sub-problem per axis, with that axis's load cases.
+
+    The axes share no parameter and each constraint belongs to one axis, and the
+    objective is a sum (the mass: the base counted in the first sub-problem only) or a
+    maximum (the peak) of per-axis terms, so the sub-problems' optima together are the
+    optimum, exactly.
+    """
+    subs = []
+    for k, axis in enumerate(
+        a for a in problem.axes if a.name in {c.axis for c in problem.load_cases}
+    ):
+        model = problem.mass_model if k == 0 else replace(problem.mass_model, base=0.0)
+        cases = tuple(c for c in problem.load_cases if c.axis == axis.name)
+        subs.append(replace(problem, axes=(axis,), load_cases=cases, mass_model=model))
+    return subs
+
+
+_RANK = ("optimal", "local", "unverified", "infeasible", "failed")
+
+
+def _combine(problem: Sizing, parts: list[SizingResult], t_start: float) -> SizingResult:
+    """The whole problem's result from its per-axis results (see :func:`_axis_problems`),
+    load cases back in the problem's order."""
+    import numpy as np
+
+    status = max((p.status for p in parts), key=_RANK.index)
+    axes = [a.name for a in problem.axes if a.name in {c.axis for c in problem.load_cases}]
+    queues = {name: list(p.load_cases) for name, p in zip(axes, parts, strict=True)}
+    cases = [queues[c.axis].pop(0) for c in problem.load_cases if queues[c.axis]]
+    objective = None
+    if all(p.objective for p in parts):
+        values = [p.objective["value"] for p in parts]
+        value = max(values) if problem.objective == "peak_g" else sum(values)
+        objective = {**parts[0].objective, "value": value}
+    diagnoses = [p.diagnosis for p in parts if p.get("diagnosis")]
+    why = None
+    if diagnoses:
+        why = {
+            "violated": [v for d in diagnoses for v in d["violated"]],
+            "physical_limit": [x for d in diagnoses for x in d["physical_limit"]],
+            "no_seat_can": any(d["no_seat_can"] for d in diagnoses),
+        }
+    better_parts = {n: p.get("better") for n, p in zip(axes, parts, strict=True)}
+    return SizingResult(
+        status=status,
+        success=status == "optimal",
+        verified=all(p.verified for p in parts),
+        message="; ".join(f"{n}: {p.message}" for n, p in zip(axes, parts, strict=True)),
+        x=np.concatenate([np.atleast_1d(p.get("x", [])) for p in parts]),
+        fun=None if objective is None else objective["value"],
+        objective=objective,
+        design={k: v for p in parts for k, v in p.design.items()},
+        load_cases=cases,
+        nlp={name: p.get("nlp") for name, p in zip(axes, parts, strict=True)},
+        active=[a for p in parts for a in (p.get("active") or [])],
+        violation=max(p.get("violation", 0.0) for p in parts),
+        diagnosis=why,
+        better={n: b for n, b in better_parts.items() if b} or None,
+        certificate={n: p.get("certificate") for n, p in zip(axes, parts, strict=True)},
+        starts=sum(p.get("starts", 0) for p in parts),
+        solve_time_s=time.perf_counter() - t_start,
+    )
