@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: setup run test lint bench charts reports clean
+.PHONY: setup run test test-all lint bench charts reports clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -18,9 +18,14 @@ setup: $(STAMP)
 run: $(STAMP)
 	$(BIN)/seatopt solve problems/min-peak-transport-80.toml --out out/min-peak-transport-80
 
-## The default test run (slow tests excluded), then ruff.
+## The quick test run (slow tests excluded), then ruff.
 test: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow"
+	$(BIN)/ruff check seatopt tests benchmarks
+
+## Every test, the slow ones included (what CI runs), then ruff.
+test-all: $(STAMP)
+	$(BIN)/python -m pytest -q
 	$(BIN)/ruff check seatopt tests benchmarks
 
 lint: $(STAMP)

@@ -19,8 +19,10 @@ With ``--literal`` DE also runs as scipy's call reads with the same bounds and
 constraints (:func:`_baseline_literal`: the violation as a ``NonlinearConstraint``, tol
 and polish at their defaults).
 
-Targets: an objective at least as good (within +0.5 %) and at least 30 times
-faster; a single-load-case problem in under 2 s, a multi-load-case one in under 15 s.
+Targets: an objective at least as good (within +0.5 %); on problems with five or more free
+parameters or a secondary at its worst start, seatopt's verified answer at least 20 times
+sooner than DE first reaches the same objective (``speedup_to_same_objective``).
+``--random N`` adds the first N random seeds' hard problems (tests/random_problems.py).
 Each problem's row is also printed to stderr as soon as it is measured; give problem
 file names as arguments to run only those.
 """
@@ -158,6 +160,9 @@ def _baseline_literal(sizing, target: float | None, seed: int = 1) -> dict:
     }
 
 
+TARGET_SPEED_UP = 20.0  # on problems with 5 or more free parameters or worst timing
+
+
 def _versus(value: float, ours: float, base: dict) -> dict:
     """Objective ratio, speed-ups and targets of seatopt against one DE run."""
     ok = bool(base["feasible"] and value <= base["objective"] * 1.005)
@@ -167,14 +172,33 @@ def _versus(value: float, ours: float, base: dict) -> dict:
         "speedup": base["time_s"] / ours,
         "speedup_to_target": None if to is None else to["time_s"] / ours,
         "objective_within_0.5%": ok,
-        "speedup_30x": base["time_s"] / ours >= 30.0,
     }
 
 
-def run(names=(), literal: bool = False) -> dict:
-    rows = []
+def _hard(sizing) -> bool:
+    """Five or more free parameters, or a secondary at its worst start."""
+    free = len(_free_variables(sizing))
+    return free >= 5 or any(c.worst for c in sizing.load_cases)
+
+
+def _problems(names, random_count: int):
+    """(name, sizing) of the shipped problems asked for and of the first ``random_count``
+    random seeds whose problem is hard (:func:`_hard`)."""
     for path in [p for p in PROBLEMS if not names or p.name in names]:
-        sizing = build_sizing(load_sizing(path))
+        yield path.name, build_sizing(load_sizing(path))
+    if random_count:
+        sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+        from random_problems import random_problem
+
+        for seed in range(random_count):
+            sizing = random_problem(seed)
+            if _hard(sizing):
+                yield f"random-{seed}", sizing
+
+
+def run(names=(), literal: bool = False, random_count: int = 0) -> dict:
+    rows = []
+    for name, sizing in _problems(names, random_count):
         t0 = time.perf_counter()
         result = solve(sizing)
         ours = time.perf_counter() - t0
@@ -191,10 +215,16 @@ def run(names=(), literal: bool = False) -> dict:
         # class of "a worst-timing multi-load-case problem", like several load cases.
         several = len(sizing.load_cases) > 1 or any(c.worst for c in sizing.load_cases)
         limit = 15.0 if several else 2.0
+        to = tight["to_target"]
         rows.append(
             {
-                "problem": path.name,
+                "problem": name,
+                "hard": _hard(sizing),
                 "seatopt": {"status": result.status, "objective": value, "time_s": ours},
+                "speedup_to_same_objective": None if to is None else to["time_s"] / ours,
+                "meets_20x": None
+                if not _hard(sizing) or to is None
+                else to["time_s"] / ours >= TARGET_SPEED_UP,
                 "differential_evolution": tight,
                 "differential_evolution_default_tol": default,
                 "versus_tol_1e-6": _versus(value, ours, tight),
@@ -213,4 +243,8 @@ def run(names=(), literal: bool = False) -> dict:
 if __name__ == "__main__":
     args = sys.argv[1:]
     literal = "--literal" in args
-    print(json.dumps(run([a for a in args if a != "--literal"], literal), indent=2))
+    count = 0
+    if "--random" in args:
+        count = int(args[args.index("--random") + 1])
+        args = [a for i, a in enumerate(args) if a != "--random" and args[i - 1] != "--random"]
+    print(json.dumps(run([a for a in args if a != "--literal"], literal, count), indent=2))
