@@ -68,22 +68,35 @@ class Exact:
         return np.where(np.asarray(z) > 0, 1.0, 0.0)
 
 
+RAMP_TAIL = 40.0
+"""Widths from the kink beyond which a symbolic softplus is its asymptote: the tail there,
+w·log(1 + e⁻⁴⁰) ≈ 4e-18·w, is below the rounding of the asymptote itself."""
+
+
 class Smooth(Exact):
     """Smoothed kinks for gradient-based optimisation.
 
     ``ramp(z, w) = w·log(1 + exp(z/w))`` (softplus) and ``step(z, w) = 1/(1 + exp(-z/w))``,
     its derivative; written in overflow-free form.  The width ``w`` is in the units of
     ``z`` and is chosen by each model (a distortion band for length kinks, the stiffness
-    times that band for force kinks).
+    times that band for force kinks).  The ramp's tail ends at :data:`RAMP_TAIL` widths
+    from the kink, where it is below double precision of ``w``: beyond, the exact
+    exponential's derivatives underflow to subnormal numbers, on which IPOPT's sparse
+    factorisation (MUMPS) can stall for minutes within one iteration.  Numeric and
+    symbolic ramps end alike, so that the NLP's model and its numeric twin agree.
     """
 
     def ramp(self, z, width=None):
         if width is None:
             raise ValueError("Smooth.ramp needs a smoothing width")
         if is_symbolic(z):
-            return ca.fmax(z, 0) + width * ca.log1p(ca.exp(-ca.fabs(z) / width))
+            a = ca.fabs(z) / width
+            tail = ca.if_else(a < RAMP_TAIL, width * ca.log1p(ca.exp(-a)), 0)
+            return ca.fmax(z, 0) + tail
         z = np.asarray(z, dtype=float)
-        return np.maximum(z, 0.0) + width * np.log1p(np.exp(-np.abs(z) / width))
+        a = np.abs(z) / width
+        tail = np.where(a < RAMP_TAIL, width * np.log1p(np.exp(-np.minimum(a, RAMP_TAIL))), 0.0)
+        return np.maximum(z, 0.0) + tail
 
     def step(self, z, width=None):
         if width is None:

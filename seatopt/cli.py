@@ -5,12 +5,15 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import os
 import sys
+import traceback
 from pathlib import Path
 
 from . import __version__, pulses
-from .executor import write_atomic
+from .executor import save_figure, write_atomic
 from .problem import ProblemError, build_pulse, build_seat, load
+from .provenance import provenance, run_options
 from .units import G0
 
 __all__ = ["main"]
@@ -42,6 +45,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         **tr.summary(),
         "energy_residual": tr.energy_residual(),
         "events": [{"t_s": e.t, "kind": e.kind, "x_m": e.x} for e in tr.events],
+        "provenance": provenance(args.problem, run_options(args)),
     }
     if args.json:
         print(json.dumps(summary, indent=2))
@@ -52,7 +56,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         out.mkdir(parents=True, exist_ok=True)
         write_atomic(out / "simulation.json", json.dumps(summary, indent=2))
         fig = time_history(tr, title=problem.title)
-        fig.savefig(out / "time-history.png", dpi=120)
+        save_figure(fig, out / "time-history.png")
         if not args.json:
             print(f"\nwrote {out / 'simulation.json'} and {out / 'time-history.png'}")
     return 1 if tr.broke else 0
@@ -90,7 +94,7 @@ def _cmd_solve(args: argparse.Namespace) -> int:
     opts = problem.options
     progress = terminal_progress if sys.stderr.isatty() and not args.json else None
     result = solve(sizing, starts=opts.starts, progress=progress)
-    summary = _result_json(result)
+    summary = _result_json(result) | {"provenance": provenance(args.problem, run_options(args))}
     if args.json:
         print(json.dumps(summary, indent=2))
     else:
@@ -118,6 +122,8 @@ def _result_json(result) -> dict:
         "diagnosis",
         "message",
         "violation",
+        "better",
+        "certificate",
     )
     return {k: result.get(k) for k in keys}
 
@@ -168,7 +174,21 @@ def _print_solution(title: str, sizing, result) -> None:
             f"{worth} (multiplier {a['multiplier']:.4g})"
         )
     _print_diagnosis(result.get("diagnosis"))
+    for axis, better in _better_rows(result.get("better")):
+        print(
+            f"  better            a screened design{axis} reaches {better['objective']:.5g} "
+            f"{obj.get('unit', '')}: {better['design']}"
+        )
     print(f"  solve time        {result.solve_time_s:.2f} s")
+
+
+def _better_rows(better: dict | None) -> list[tuple[str, dict]]:
+    """The screened designs better than the answer: one, or one per axis of several."""
+    if not better:
+        return []
+    if "objective" in better:
+        return [("", better)]
+    return [(f" ({axis})", b) for axis, b in better.items()]
 
 
 def _print_diagnosis(diagnosis: dict | None) -> None:
@@ -210,7 +230,7 @@ def _solution_plots(sizing, result, out: Path) -> list[str]:
         )
         fig = time_history(tr, title=f"{case.name}: optimum, exact simulation")
         path = out / f"time-history-{i + 1}.png"
-        fig.savefig(path, dpi=120)
+        save_figure(fig, path)
         written.append(str(path))
     return written
 
@@ -252,6 +272,9 @@ def _parser(verb: str | None = None) -> argparse.ArgumentParser:
         description="Crash-survival sizing of aircraft seats, after NACA Report 1332.",
     )
     ap.add_argument("--version", action="version", version=f"seatopt {__version__}")
+    ap.add_argument(
+        "--debug", action="store_true", help="show the traceback of an error (before the verb)"
+    )
     sub = ap.add_subparsers(dest="verb", metavar="VERB")
     sim = sub.add_parser("simulate", help="simulate a problem's seat through its pulse, exactly")
     sim.add_argument("problem", help="problem file (TOML), e.g. problems/transport-80.toml")
@@ -275,22 +298,75 @@ def _parser(verb: str | None = None) -> argparse.ArgumentParser:
     return ap
 
 
+# Verbs whose --out names a file, not a folder.
+_OUT_IS_FILE = {"fit-pulse"}
+
+
+def _check_out(verb: str, out: str) -> None:
+    """Refuse an output path that cannot be written, before any work and without creating
+    anything: a folder that is a file (or the reverse), or one under a file or a folder
+    without write permission."""
+    path = Path(out)
+    folder = path.parent if verb in _OUT_IS_FILE else path
+    if verb in _OUT_IS_FILE and path.is_dir():
+        raise ProblemError(f"--out {out}: is a folder; give the file to write")
+    there = folder
+    while not there.exists() and there != there.parent:
+        there = there.parent
+    if not there.is_dir():
+        raise ProblemError(f"--out {out}: {there} is a file; give a folder to write into")
+    if not os.access(there, os.W_OK | os.X_OK):
+        raise ProblemError(f"--out {out}: no permission to write into {there}")
+
+
+def _internal_error(exc: BaseException, debug: bool) -> int:
+    """A fault of seatopt's own: one line and a request to report it; the traceback only
+    with ``--debug``."""
+    if debug:
+        traceback.print_exception(exc)
+    where = "" if debug else " (run again with --debug for the traceback)"
+    print(
+        f"seatopt: internal error, please report it with the command and problem file{where}: "
+        f"{type(exc).__name__}: {exc}",
+        file=sys.stderr,
+    )
+    return 1
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Run the command line; exit 0 on success, 2 for a mistake in what the user gave (the
+    message names the file, key or flag, the value and the rule), 1 for seatopt's own
+    fault, 130 when interrupted.  The library refuses a bad value with a ``ValueError``
+    that says why; a file that cannot be read or written is an ``OSError``: both are the
+    user's to fix."""
     argv = sys.argv[1:] if argv is None else list(argv)
-    ap = _parser(argv[0] if argv and argv[0] in _LAZY_VERBS else None)
+    verb = next((a for a in argv if not a.startswith("-")), None)
+    ap = _parser(verb if verb in _LAZY_VERBS else None)
     args = ap.parse_args(argv)
     if not getattr(args, "func", None):
         ap.print_help()
         return 2
     try:
+        if getattr(args, "out", None):
+            _check_out(args.verb, args.out)
         return args.func(args)
-    except ProblemError as exc:
-        print(f"seatopt: {exc}", file=sys.stderr)
-        return 2
     except KeyboardInterrupt:
         # A sweep keeps its finished points (its checkpoint); a single solve has none.
         print("seatopt: interrupted", file=sys.stderr)
         return 130
+    except (ValueError, OSError) as exc:
+        if args.debug:
+            traceback.print_exception(exc)
+        print(f"seatopt: {_user_message(exc)}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # noqa: BLE001 - the one place that turns a fault into a report
+        return _internal_error(exc, args.debug)
+
+
+def _user_message(exc: ValueError | OSError) -> str:
+    if isinstance(exc, OSError) and exc.filename is not None:
+        return f"{exc.filename}: {exc.strerror or exc}"
+    return str(exc)
 
 
 if __name__ == "__main__":

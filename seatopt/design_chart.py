@@ -55,6 +55,7 @@ from scipy import signal
 from scipy.optimize import minimize_scalar
 
 from . import formulas, pulses, seats
+from .executor import save_figure
 from .problem import Accel, ForceOrG, Frequency, Mass, Time, describe_errors
 from .simulate import simulate
 from .units import G0, UnitError, parse
@@ -793,7 +794,7 @@ def write_outputs(res: DesignChart, out: Path, stem: str = "design-chart") -> li
     out.mkdir(parents=True, exist_ok=True)
     paths = [out / f"{stem}.png", out / f"{stem}.csv", out / f"{stem}-curves.csv"]
     fig = figure(res)
-    fig.savefig(paths[0], dpi=110)
+    save_figure(fig, paths[0], dpi=110)
     import matplotlib.pyplot as plt
 
     plt.close(fig)

@@ -99,6 +99,17 @@ def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
         raise
 
 
+def save_figure(fig, path: str | os.PathLike, dpi: int = 120) -> None:
+    """Write a matplotlib figure atomically (see :func:`write_atomic`), in the format its
+    suffix names (png, svg, pdf)."""
+    import io
+
+    path = Path(path)
+    buf = io.BytesIO()
+    fig.savefig(buf, format=path.suffix.lstrip(".") or "png", dpi=dpi)
+    write_atomic(path, buf.getvalue())
+
+
 class _suppress_os_error:
     def __enter__(self):
         return self
@@ -253,14 +264,21 @@ class Checkpoint:
     the last line torn: :meth:`load` ignores it (and cuts it off, so that the next line
     appended starts clean).  Any other unreadable line is an error.
 
+    With a ``study`` (:func:`seatopt.provenance.study`: version, problem content, options)
+    the file's first line records it, and :meth:`load` refuses a file written for another
+    study, naming what differs: a resume then never mixes two problems' points.
+
     Parameters
     ----------
     path : str or path-like
         The file (created on the first :meth:`add`; its folder must exist).
+    study : dict, optional
+        The study the points belong to (JSON values).
     """
 
-    def __init__(self, path: str | os.PathLike):
+    def __init__(self, path: str | os.PathLike, study: dict | None = None):
         self.path = Path(path)
+        self.study = None if study is None else json.loads(json.dumps(study))
         self._repaired = False
 
     def load(self) -> dict[str, object]:
@@ -271,9 +289,40 @@ class Checkpoint:
         out: dict[str, object] = {}
         with self.path.open(encoding="utf-8") as f:
             for number, text in enumerate(f, start=1):
+                if number == 1 and self._is_header(text):
+                    continue
                 key, result = self._parse(text, number)
                 out[key] = result
         return out
+
+    def _is_header(self, text: str) -> bool:
+        """Whether ``text`` (the first line) is a study record; refuses another study's."""
+        try:
+            saved = json.loads(text).get("study")
+        except (ValueError, AttributeError):
+            saved = None
+        if saved is None:
+            if self.study is not None:
+                raise CheckpointError(
+                    f"{self.path}: records no study, so it may hold another problem's "
+                    "points; run without --resume to start afresh"
+                )
+            return False
+        if self.study is not None:
+            from .provenance import study_differences
+
+            differ = study_differences(saved, self.study)
+            if differ:
+                raise CheckpointError(
+                    f"{self.path}: written for another study: {'; '.join(differ)}; run "
+                    "without --resume to start afresh, or give another --out"
+                )
+        return True
+
+    def _header(self) -> bytes:
+        if self.study is None:
+            return b""
+        return (json.dumps({"study": self.study}) + "\n").encode("utf-8")
 
     def add(self, key: str, result: Any) -> None:
         """Append one finished point (``result`` must be JSON-serialisable)."""
@@ -287,14 +336,17 @@ class Checkpoint:
                 f"checkpoint {self.path}: the result of point {key!r} is not "
                 f"JSON-serialisable ({exc})"
             ) from None
+        fresh = not self.path.exists() or self.path.stat().st_size == 0
         with self.path.open("a", encoding="utf-8") as f:
+            if fresh:
+                f.write(self._header().decode("utf-8"))
             f.write(text + "\n")
             f.flush()
             os.fsync(f.fileno())
 
     def clear(self) -> None:
-        """Start the checkpoint afresh (empty file)."""
-        write_atomic(self.path, b"")
+        """Start the checkpoint afresh (the study record alone, if any)."""
+        write_atomic(self.path, self._header())
         self._repaired = True
 
     def _parse(self, text: str, number: int) -> tuple[str, object]:
@@ -731,14 +783,27 @@ def _collect(fut, key: str, checkpoint: Checkpoint | None, result: SweepResult) 
 # --------------------------------------------------------------------------- CLI options
 
 
-def _positive_int(text: str) -> int:
-    try:
-        n = int(text)
-    except ValueError:
-        n = 0
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"must be a whole number ≥ 1, got {text!r}")
-    return n
+def whole_number(lo: int, hi: int | None = None):
+    """An argparse type: a whole number in [lo, hi] (no upper limit if ``hi`` is None), or
+    argparse's usage error naming the flag, the value and the range."""
+
+    def parse(text: str) -> int:
+        try:
+            n = int(text)
+        except ValueError:
+            n = None
+        if n is None or n < lo or (hi is not None and n > hi):
+            rule = f"a whole number ≥ {lo}" if hi is None else f"a whole number from {lo} to {hi}"
+            raise argparse.ArgumentTypeError(f"must be {rule}, got {text!r}")
+        return n
+
+    return parse
+
+
+_positive_int = whole_number(1)
+
+MAX_WORKERS = max(8, 4 * (os.cpu_count() or 1))
+"""More local processes than this only queue on the machine's cores (use ``--dask``)."""
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -746,7 +811,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     where = parser.add_mutually_exclusive_group()
     where.add_argument(
         "--workers",
-        type=_positive_int,
+        type=whole_number(1, MAX_WORKERS),
         default=1,
         metavar="N",
         help="run the points in N processes on this machine (default 1: in this process)",

@@ -34,6 +34,7 @@ from scipy.optimize import brentq, minimize_scalar  # noqa: E402
 
 from . import design_chart as dc  # noqa: E402
 from . import formulas, pulses, seats  # noqa: E402
+from .executor import save_figure  # noqa: E402
 from .simulate import simulate  # noqa: E402
 from .units import G_REPORT  # noqa: E402
 
@@ -1102,7 +1103,7 @@ def write_charts(
     for name in names:
         t0 = time.perf_counter()
         chart = CHARTS[name](res) if name in _NEEDS_CHART else CHARTS[name]()
-        chart.fig.savefig(out / f"{name}.png", dpi=110)
+        save_figure(chart.fig, out / f"{name}.png", dpi=110)
         plt.close(chart.fig)
         _write_csv(out / f"{name}.csv", chart.rows)
         timings[name] = time.perf_counter() - t0

@@ -212,6 +212,11 @@ def front_spec(
     if not (isinstance(points, int) and points >= 2):
         raise ValueError(f"--points: a front needs at least 2 points, got {points!r}")
     objective = "peak_g" if pair == {"stroke", "peak_g"} else "mass"
+    if objective == "mass" and not sizing.mass_model.priced:
+        raise ValueError(
+            "--x/--y: a front of mass needs the problem's [objective.mass_model] (base, "
+            "per_strength, specific_energy or per_stiffness); without one every seat weighs 0 kg"
+        )
     swept = ({"stroke", "peak_g", "mass"} & pair - {objective}).pop()
     swept_axis = ax_x if qx == swept else ax_y
     if objective == "peak_g" and (ax_x if qx == "peak_g" else ax_y) is not None:
@@ -1226,14 +1231,17 @@ def _draw_limit(ax, spec: FrontSpec, limit: dict | None):
 # --------------------------------------------------------------------------- files and CLI
 
 
-def write_outputs(front: Front, out: Path, fig=None, stem: str = "pareto") -> list[Path]:
+def write_outputs(
+    front: Front, out: Path, fig=None, stem: str = "pareto", provenance: dict | None = None
+) -> list[Path]:
     """Write ``<stem>.json`` (points with designs), ``<stem>.csv`` and ``<stem>.png``
     atomically into ``out``; returns the paths written."""
     from .executor import write_atomic
 
     out.mkdir(parents=True, exist_ok=True)
     paths = [out / f"{stem}.json", out / f"{stem}.csv"]
-    write_atomic(paths[0], json.dumps(front.to_json(), indent=2))
+    summary = front.to_json() | ({} if provenance is None else {"provenance": provenance})
+    write_atomic(paths[0], json.dumps(summary, indent=2))
     write_atomic(paths[1], front.to_csv())
     if fig is not None:
         buf = io.BytesIO()
@@ -1289,6 +1297,7 @@ def settings(problem: SizingProblem, sizing: Sizing, x=None, y=None, points=None
 
 def _cmd_pareto(args: argparse.Namespace) -> int:
     from .executor import Checkpoint, executor_from_args
+    from .provenance import provenance, run_options, study
 
     problem = load_sizing(args.problem)
     sizing = build_sizing(problem)
@@ -1300,7 +1309,9 @@ def _cmd_pareto(args: argparse.Namespace) -> int:
             sizing,
             spec,
             executor=ex,
-            checkpoint=Checkpoint(out / "pareto.checkpoint.jsonl"),
+            checkpoint=Checkpoint(
+                out / "pareto.checkpoint.jsonl", study(args.problem, run_options(args))
+            ),
             resume=args.resume,
             starts=problem.options.starts,
             optimum=not args.no_optimum,
@@ -1312,7 +1323,7 @@ def _cmd_pareto(args: argparse.Namespace) -> int:
     design = design_chart_points(problem, sizing, spec)
     limit = None if args.no_limit else limit_overlay(sizing, spec, _x_span(front, design))
     fig = figure(front, limit, design)
-    paths = write_outputs(front, out, fig)
+    paths = write_outputs(front, out, fig, provenance=provenance(args.problem, run_options(args)))
     _print_front(front)
     print("\nwrote " + ", ".join(str(p) for p in paths))
     if front.interrupted:
@@ -1350,9 +1361,13 @@ def _print_front(front: Front) -> None:
     print(f"  {front.counts()}; {front.wall_s:.1f} s wall, {front.workers}")
 
 
+MAX_POINTS = 200
+"""The most points a front is asked for: each is a verified solve of seconds."""
+
+
 def register(subparsers: Any) -> None:
     """Add the ``pareto`` verb to the ``seatopt`` command's subparsers."""
-    from .executor import add_arguments
+    from .executor import add_arguments, whole_number
 
     p = subparsers.add_parser(
         "pareto", help="a Pareto front of two quantities (epsilon-constraint), verified"
@@ -1360,7 +1375,9 @@ def register(subparsers: Any) -> None:
     p.add_argument("problem", help="sizing problem (TOML)")
     p.add_argument("--x", help="quantity on the x axis: stroke, peak_g or mass (default stroke)")
     p.add_argument("--y", help="quantity on the y axis (default: the problem's objective)")
-    p.add_argument("--points", type=int, help="number of points (default 12)")
+    p.add_argument(
+        "--points", type=whole_number(2, MAX_POINTS), help="number of points (default 12)"
+    )
     p.add_argument(
         "--range", nargs=2, metavar=("LOW", "HIGH"), help='range of the limit, e.g. "4 in" "18 in"'
     )

@@ -17,9 +17,18 @@ import tomllib
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError, ValidationInfo
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    ValidationError,
+    ValidationInfo,
+    field_validator,
+)
 
 from . import pulses, seats
+from .plausible import check_mass, check_pulse
 from .units import G0, UnitError, parse
 
 __all__ = [
@@ -94,6 +103,12 @@ class Occupant(_Strict):
 
     mass: Mass = Field(default=90.718474, gt=0)
     weight: bool = False
+
+    @field_validator("mass")
+    @classmethod
+    def _plausible(cls, value: float) -> float:
+        check_mass(value, "")  # the loader names the file and the key
+        return value
 
 
 class Seat(_Strict):
@@ -256,8 +271,17 @@ def build_pulse(problem: Problem, g: float = G0) -> pulses.Pulse:
     return pulse_from_spec(problem.pulse, problem.source, g)
 
 
-def pulse_from_spec(p: PulseSpec, source: str = "", g: float = G0) -> pulses.Pulse:
-    """The pulse a ``[pulse]`` table describes (CSV paths relative to ``source``'s folder)."""
+def pulse_from_spec(
+    p: PulseSpec, source: str = "", g: float = G0, where: str = "pulse"
+) -> pulses.Pulse:
+    """The pulse a ``[pulse]`` table describes (CSV paths relative to ``source``'s folder),
+    refused if outside physical sense (:func:`seatopt.plausible.check_pulse`)."""
+    pulse = _pulse(p, source, g)
+    check_pulse(pulse, where)
+    return pulse
+
+
+def _pulse(p: PulseSpec, source: str, g: float) -> pulses.Pulse:
     if p.kind == "table_i":
         column = (
             p.column
@@ -413,11 +437,18 @@ def is_sizing(path: str | Path) -> bool:
 
 def _read_toml(path: Path) -> dict:
     try:
-        return tomllib.loads(path.read_text())
+        return tomllib.loads(path.read_text(encoding="utf-8"))
     except OSError as exc:
         raise ProblemError(f"{path}: cannot read the file ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:
+        raise ProblemError(
+            f"{path}: not UTF-8 text (byte {exc.object[exc.start]:#04x} at offset {exc.start}); "
+            "a problem file is TOML, which is UTF-8"
+        ) from None
     except tomllib.TOMLDecodeError as exc:
         raise ProblemError(f"{path}: not valid TOML: {exc}") from None
+    except RecursionError:
+        raise ProblemError(f"{path}: nested too deeply to read as TOML") from None
 
 
 def _param(value: Any, key: str, where: str, mass: float):
@@ -543,12 +574,19 @@ def build_sizing(problem: SizingProblem):
             LoadCase(
                 lc.name,
                 lc.axis,
-                pulse_from_spec(lc.pulse, problem.source),
+                pulse_from_spec(lc.pulse, problem.source, where=f"load_cases[{i}].pulse"),
                 worst=lc.secondary == "worst",
                 weight=weight,
             )
         )
     mm = problem.objective.mass_model
+    model = MassModel(mm.base, mm.per_strength, mm.specific_energy, mm.per_stiffness)
+    if problem.objective.minimize == "mass" and not model.priced:
+        raise ProblemError(
+            f"{problem.source}: objective.mass_model: minimize = \"mass\" needs a mass model "
+            "(base, per_strength, specific_energy or per_stiffness); without one every seat "
+            "weighs 0 kg"
+        )
     opts = problem.options
     method = (
         Collocation(intervals=opts.intervals)
@@ -560,7 +598,7 @@ def build_sizing(problem: SizingProblem):
         load_cases=tuple(cases),
         mass=mass,
         objective=problem.objective.minimize,
-        mass_model=MassModel(mm.base, mm.per_strength, mm.specific_energy, mm.per_stiffness),
+        mass_model=model,
         method=method,
         polish=opts.polish,
     )

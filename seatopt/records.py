@@ -54,7 +54,8 @@ from __future__ import annotations
 import argparse
 import json
 import math
-from dataclasses import dataclass
+import sys
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -63,6 +64,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.signal import filtfilt, freqz
 
+from .executor import save_figure, write_atomic
 from .pulses import Composite, HalfSine, Trapezoid, check_samples, from_csv
 from .units import G0
 
@@ -416,12 +418,21 @@ def fit_pulse(
         tt, aa = read_record(a, fs=fs)
     else:
         tt, aa = read_record((t, a))
+    # The fit works from the record's first sample as time zero (a record with pre-trigger
+    # samples starts before it); the onset is then reported in the record's own time.
+    origin = float(tt[0])
+    tt = tt - origin
     fs_rec = 1.0 / float(np.mean(np.diff(tt)))
     _check_rate(fs_rec, cfc)
     y = cfc_filter(aa, cfc, fs=fs_rec)
     peak = float(np.max(y))
     if not peak > 0:
         raise ValueError("records: the filtered record has no positive deceleration to fit")
+    if -float(np.min(y)) > peak:
+        raise ValueError(
+            f"records: the record is mostly negative (least {np.min(y) / G0:.3g} g, largest "
+            f"{peak / G0:.3g} g): decelerations are positive in seatopt; flip its sign"
+        )
     active = np.flatnonzero(y > threshold * peak)
     t_lo, t_hi = float(tt[active[0]]), float(tt[active[-1]])
     q = max(1, int(fs_rec // (10.0 * F_N[cfc])))
@@ -436,7 +447,8 @@ def fit_pulse(
     for k in range(len(secs) + 1):
         fits[k], bic[k] = _refine(td, yd, fsd, cfc, base, secs[:k], dv_rec)
     k = min(bic, key=bic.get)
-    return _result(fits[k], k, tt, aa, y, fs_rec, cfc, dv_rec, bic, prune)
+    fit = _result(fits[k], k, tt, aa, y, fs_rec, cfc, dv_rec, bic, prune)
+    return replace(fit, t=fit.t + origin, t0=fit.t0 + origin)
 
 
 def _result(p, k, t, raw, y, fs, cfc, dv_rec, bic, prune) -> FitResult:
@@ -500,14 +512,14 @@ def _cmd_fit_pulse(args: argparse.Namespace) -> int:
     try:
         fit = fit_pulse(args.record, cfc=args.cfc, max_secondaries=args.max_secondaries)
     except ValueError as exc:
-        print(f"seatopt fit-pulse: {exc}")
+        print(f"seatopt fit-pulse: {args.record}: {exc}", file=sys.stderr)
         return 2
     text = fit.to_toml()
     if args.out:
         out = Path(args.out)
-        out.write_text(text)
+        write_atomic(out, text)
         png = Path(args.plot) if args.plot else out.with_suffix(".png")
-        plot_fit(fit).savefig(png, dpi=120)
+        save_figure(plot_fit(fit), png)
     summary = {
         "record": str(args.record),
         "cfc": fit.cfc,
@@ -535,14 +547,25 @@ def _cmd_fit_pulse(args: argparse.Namespace) -> int:
     return 0
 
 
+MAX_SECONDARIES = 8
+"""The most secondary pulses a fit tries: the report's model has one or two on a base."""
+
+
 def register(subparsers: Any) -> None:
     """Add the ``fit-pulse`` verb to the ``seatopt`` command's subparsers."""
+    from .executor import whole_number
+
     p = subparsers.add_parser(
         "fit-pulse", help="identify base and secondary pulses in a crash record (Fig. 1)"
     )
     p.add_argument("record", help="CSV record with units in the header, e.g. 'time (ms), a (g)'")
     p.add_argument("--cfc", type=int, default=60, choices=CFC_CLASSES, help="J211 class")
-    p.add_argument("--max-secondaries", type=int, default=3, help="most secondaries tried")
+    p.add_argument(
+        "--max-secondaries",
+        type=whole_number(0, MAX_SECONDARIES),
+        default=3,
+        help=f"most secondaries tried (0 to {MAX_SECONDARIES})",
+    )
     p.add_argument("--out", help="write the [pulse] table here (and a PNG beside it)")
     p.add_argument("--plot", help="PNG path (default: --out with .png)")
     p.add_argument("--json", action="store_true", help="print the result as JSON")

@@ -534,6 +534,21 @@ def _front_blocks(front, png: bytes, limit: dict | None, design: list) -> list[B
     ]
 
 
+def _provenance_blocks(prov: dict) -> list[Block]:
+    """What was run: version, problem file and its SHA-256, options, date, platform."""
+    plat = prov["platform"]
+    options = ", ".join(f"{k} = {v}" for k, v in prov["options"].items()) or "none"
+    return [
+        Block("h2", "Provenance"),
+        Block(
+            "p",
+            f"seatopt {prov['seatopt']}, problem `{prov['problem']}` (SHA-256 "
+            f"`{prov['problem_sha256']}`), options: {options}; run {prov['date']} on "
+            f"Python {plat['python']}, {plat['system']} {plat['machine']}.",
+        ),
+    ]
+
+
 # --------------------------------------------------------------------------- the report
 
 
@@ -569,13 +584,16 @@ def build_report(
     from . import pareto
     from .cli import _solution_plots
     from .executor import Checkpoint, write_atomic
+    from .provenance import provenance, study
 
     problem = load_sizing(path)
     sizing = build_sizing(problem)
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     spec = pareto.settings(problem, sizing, points=points)
-    checkpoint = Checkpoint(out / "report.checkpoint.jsonl")
+    options = {"points": len(spec.limits)}
+    prov = provenance(path, options)
+    checkpoint = Checkpoint(out / "report.checkpoint.jsonl", study(path, options))
     front = pareto.pareto(
         sizing,
         spec,
@@ -601,11 +619,11 @@ def build_report(
         "solve_time_s": math.nan,
     }
     written = [out / "result.json"]
-    write_atomic(written[0], json.dumps(record, indent=2))
+    write_atomic(written[0], json.dumps(record | {"provenance": prov}, indent=2))
     design = pareto.design_chart_points(problem, sizing, spec)
     limit = pareto.limit_overlay(sizing, spec, pareto._x_span(front, design))
     fig = pareto.figure(front, limit, design)
-    written += pareto.write_outputs(front, out, fig)
+    written += pareto.write_outputs(front, out, fig, provenance=prov)
     pulses_png = _pulse_figure(sizing, record)
     write_atomic(out / "pulses.png", pulses_png)
     written.append(out / "pulses.png")
@@ -639,6 +657,7 @@ def build_report(
     blocks += _active_blocks(record)
     blocks += _front_blocks(front, (out / "pareto.png").read_bytes(), limit, design)
     blocks += _gap_blocks(sizing, record)
+    blocks += _provenance_blocks(prov)
     write_atomic(out / "report.html", render_html(blocks, title))
     write_atomic(out / "README.md", render_markdown(blocks))
     written += [out / "report.html", out / "README.md"]
@@ -664,13 +683,18 @@ def _cmd_report(args: argparse.Namespace) -> int:
 
 def register(subparsers: Any) -> None:
     """Add the ``report`` verb to the ``seatopt`` command's subparsers."""
-    from .executor import add_arguments
+    from .executor import add_arguments, whole_number
+    from .pareto import MAX_POINTS
 
     p = subparsers.add_parser(
         "report", help="an HTML and Markdown engineering report of a sizing problem"
     )
     p.add_argument("problem", help="sizing problem (TOML)")
     p.add_argument("--out", help="the report's folder (default reports/<problem>)")
-    p.add_argument("--points", type=int, help="points of the Pareto front (default 12)")
+    p.add_argument(
+        "--points",
+        type=whole_number(2, MAX_POINTS),
+        help="points of the Pareto front (default 12)",
+    )
     add_arguments(p)
     p.set_defaults(func=_cmd_report)

@@ -802,6 +802,7 @@ def _solved_design(sizing, problem) -> dict:
 
 def _cmd_robust(args: argparse.Namespace) -> int:
     from .problem import build_sizing, load_sizing
+    from .provenance import provenance, run_options, study
 
     problem = load_sizing(args.problem)
     sizing = build_sizing(problem)
@@ -816,6 +817,7 @@ def _cmd_robust(args: argparse.Namespace) -> int:
         executor = executor_from_args(args)
     except RuntimeError as exc:  # no distributed package, or no scheduler at the address
         raise SystemExit(f"seatopt robust: {exc}") from None
+    fp = study(args.problem, run_options(args))
     with executor as ex:
         result = robust_study(
             sizing,
@@ -824,7 +826,7 @@ def _cmd_robust(args: argparse.Namespace) -> int:
             samples=args.samples,
             seed=args.seed,
             executor=ex,
-            checkpoint=None if out is None else out / "robust-checkpoint.jsonl",
+            checkpoint=None if out is None else Checkpoint(out / "robust-checkpoint.jsonl", fp),
             resume=args.resume,
         )
     summary = {
@@ -832,6 +834,7 @@ def _cmd_robust(args: argparse.Namespace) -> int:
         "title": problem.title,
         "design_from": args.design or "seatopt solve (the problem's optimum)",
         **result.summary,
+        "provenance": provenance(args.problem, run_options(args)),
     }
     if result.interrupted:
         print(

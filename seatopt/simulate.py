@@ -46,6 +46,7 @@ from scipy.integrate import DOP853, OdeSolution
 from scipy.optimize import brentq
 
 from .backend import SCALAR, Frozen
+from .plausible import MAX_DELTA_V, check_mass, check_pulse
 from .pulses import Pulse, Record
 from .seats import ForceLaw
 from .units import G0, parse
@@ -766,10 +767,15 @@ def simulate(
     m = parse(mass, "mass", "mass")
     if not m > 0 or not math.isfinite(m):
         raise ValueError(f"simulate: mass must be positive and finite, got {mass!r}")
+    check_mass(m, "simulate: mass")
+    check_pulse(pulse, "simulate", crash=False)
+    speed = parse(v0, "velocity", "v0")
+    if not math.isfinite(speed) or abs(speed) > MAX_DELTA_V:
+        raise ValueError(f"simulate: v0 must be finite, at most {MAX_DELTA_V:g} m/s, got {v0!r}")
     if method not in _METHODS:
         raise ValueError(f"simulate: method must be one of {_METHODS}, got {method!r}")
     model = _Model(seat, m, g if weight else 0.0, pulse)
-    runner = _Runner(model, parse(v0, "velocity", "v0"), rtol, closed=method == "auto")
+    runner = _Runner(model, speed, rtol, closed=method == "auto")
     runner.dense = dt_out is not None
     runner.run(None if t_end is None else parse(t_end, "time", "t_end"))
     return runner.trajectory(g, dt_out)

@@ -7,6 +7,8 @@ there as ``bad.csv`` and must also name that file.
 
 from __future__ import annotations
 
+import shlex
+
 import pytest
 
 from seatopt import pulses, seats, units
@@ -178,6 +180,18 @@ CASES = {
     ),
     "cfr part": (lambda tmp: pulses.cfr_562(24, 1), "14 CFR 24.562 test 1 (other): no such"),
     "cfr test": (lambda tmp: pulses.cfr_562(25, 3), "14 CFR 25.562 test 3 (other): no such"),
+    "v0 not a number": (
+        lambda tmp: simulate(_seat(), pulses.half_sine("10 g", "0.1 s"), v0=float("nan")),
+        "v0 must be finite",
+    ),
+    "a 1e30 g pulse": (
+        lambda tmp: simulate(_seat(), pulses.half_sine("1e30 g", "0.1 s")),
+        "exceeds 1000 g",
+    ),
+    "a 10 g occupant": (
+        lambda tmp: simulate(_seat(), pulses.half_sine("10 g", "0.1 s"), mass="10 g"),
+        "outside 1–1000 kg",
+    ),
     "cfr first-row outside part 23": (
         lambda tmp: pulses.cfr_562(25, 2, "first-row"),
         "seat 'first-row' exists for part 23 only",
@@ -204,3 +218,116 @@ def test_unit_errors_are_unit_error():
         pulses.half_sine("16 g", "12 kg")
     with pytest.raises(units.UnitError):
         seats.Crushable(crush_force="3000 lbf", stroke="12 kg")
+
+
+# ----------------------------------------------------------------------------- the command
+# Each case: the command line (``{tmp}`` is the case's folder, holding ``afile``, a file;
+# ``latin1.toml``, non-UTF-8 (è is byte 0xe8 in Latin-1); ``deep.toml``, 500 brackets deep;
+# ``r.csv``, a record; ``light.toml``, ``hard.toml``: a 200 g occupant, a 20,000 g pulse;
+# ``massless.toml``: least mass with no mass model), and fragments that the one line on
+# stderr must contain: the flag or file, the value and the rule.  Every case exits 2.
+SIZING_P = "problems/min-peak-transport-80.toml"
+PLAIN_P = "problems/transport-80.toml"
+CLI_CASES = {
+    "solve --out is a file": (f"solve {SIZING_P} --out {{tmp}}/afile", ["--out", "is a file"]),
+    "simulate --out is a file": (f"simulate {PLAIN_P} --out {{tmp}}/afile", ["--out", "afile"]),
+    "pareto --out under a file": (f"pareto {SIZING_P} --out {{tmp}}/afile/x", ["--out", "afile"]),
+    "robust --out is a file": (f"robust {SIZING_P} --out {{tmp}}/afile", ["--out", "is a file"]),
+    "report --out is a file": (f"report {SIZING_P} --out {{tmp}}/afile", ["--out", "is a file"]),
+    "design-chart --out is a file": (f"design-chart {SIZING_P} --out {{tmp}}/afile", ["--out"]),
+    "fit-pulse --out is a folder": ("fit-pulse {tmp}/r.csv --out {tmp}", ["--out", "is a folder"]),
+    "pareto --points 0": (f"pareto {SIZING_P} --points 0", ["--points", "'0'", "from 2 to"]),
+    "pareto --points huge": (f"pareto {SIZING_P} --points 1000000000", ["--points", "2 to 200"]),
+    "pareto --points word": (f"pareto {SIZING_P} --points many", ["--points", "'many'"]),
+    "report --points 1": (f"report {SIZING_P} --points 1", ["--points", "'1'"]),
+    "robust --workers 1000": (f"robust {SIZING_P} --workers 1000", ["--workers", "'1000'"]),
+    "robust --workers 0": (f"robust {SIZING_P} --workers 0", ["--workers", "'0'"]),
+    "robust --samples -5": (f"robust {SIZING_P} --samples -5", ["--samples", "'-5'"]),
+    "fit-pulse --max-secondaries -1": (
+        "fit-pulse {tmp}/r.csv --max-secondaries -1", ["--max-secondaries", "'-1'", "0 to 8"]
+    ),
+    "bound --stroke in kg": (f"bound {PLAIN_P} --stroke '12 kg'", ["--stroke", "12 kg", "length"]),
+    "bound --stroke bare number": (f"bound {PLAIN_P} --stroke 0.3048", ["--stroke", "dimension"]),
+    "bound --stroke 0 in": (f"bound {PLAIN_P} --stroke '0 in'", ["stroke must be positive"]),
+    "bound --peak 0 g": (f"bound {PLAIN_P} --peak '0 g'", ["peak must be positive"]),
+    "solve a missing file": ("solve {tmp}/none.toml", ["none.toml", "cannot read"]),
+    "solve a non-UTF-8 file": ("solve {tmp}/latin1.toml", ["latin1.toml", "not UTF-8", "0xe8"]),
+    "solve a 500-deep file": ("solve {tmp}/deep.toml", ["deep.toml", "nested too deeply"]),
+    "simulate a folder": ("simulate {tmp}", ["cannot read"]),
+    "an occupant in grams": ("simulate {tmp}/light.toml", ["occupant.mass", "0.2 kg", "1000 kg"]),
+    "a pulse in m/s² read as g": ("simulate {tmp}/hard.toml", ["pulse", "2e+04 g", "1000 g"]),
+    "least mass without a mass model": (
+        "solve {tmp}/massless.toml", ["massless.toml", "objective.mass_model", "0 kg"]
+    ),
+    "a front of mass without a mass model": (
+        f"pareto {SIZING_P} --y mass --x stroke", ["--x/--y", "mass_model", "0 kg"]
+    ),
+}
+
+PLAIN = """
+[occupant]
+mass = "{mass}"
+[seat]
+law = "elastic"
+natural_frequency = "10 Hz"
+[pulse]
+kind = "half_sine"
+peak = "{peak}"
+duration = "0.1 s"
+"""
+
+MASSLESS = """
+[axes.longitudinal]
+law = "elastic-plastic"
+strength = { min = "8 g", max = "40 g" }
+natural_frequency = "12 Hz"
+[[load_cases]]
+name = "c"
+axis = "longitudinal"
+pulse = { kind = "half_sine", peak = "20 g", duration = "0.1 s" }
+[objective]
+minimize = "mass"
+"""
+
+
+def _run_cli(argv: list[str], capsys) -> tuple[int, str]:
+    from seatopt.cli import main
+
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse's usage errors
+        code = exc.code
+    return code, capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("line", "fragments"), list(CLI_CASES.values()), ids=list(CLI_CASES))
+def test_a_bad_command_exits_2_with_one_clear_line(tmp_path, capsys, line, fragments):
+    (tmp_path / "afile").write_text("")
+    (tmp_path / "latin1.toml").write_bytes('title = "siège"\n'.encode("latin-1"))
+    (tmp_path / "deep.toml").write_text("a = " + "[" * 500 + "]" * 500 + "\n")
+    (tmp_path / "r.csv").write_text("time (ms), a (g)\n0, 0\n1, 1\n2, 0\n")
+    (tmp_path / "light.toml").write_text(PLAIN.format(mass="200 g", peak="20 g"))
+    (tmp_path / "hard.toml").write_text(PLAIN.format(mass="200 lb", peak="20000 g"))
+    (tmp_path / "massless.toml").write_text(MASSLESS)
+    code, err = _run_cli(shlex.split(line.format(tmp=tmp_path)), capsys)
+    assert code == 2, err
+    assert "Traceback" not in err
+    last = err.strip().splitlines()[-1]
+    for fragment in fragments:
+        assert fragment in last, last
+
+
+def test_a_fault_of_seatopt_exits_1_asking_for_a_report(capsys, monkeypatch):
+    """A fault that is not the user's (here an arbitrary RuntimeError inside the verb):
+    exit 1, one line asking for a report, the traceback only under --debug."""
+    import seatopt.cli as cli
+
+    def broken(args):
+        raise RuntimeError("a fault inside the verb")
+
+    monkeypatch.setattr(cli, "_cmd_pulses", broken)
+    code, err = _run_cli(["pulses"], capsys)
+    assert code == 1 and "please report" in err and "a fault inside the verb" in err
+    assert "Traceback" not in err
+    code, err = _run_cli(["--debug", "pulses"], capsys)
+    assert code == 1 and "Traceback" in err

@@ -70,7 +70,7 @@ def test_vertical_absorber_with_a_dri_limit_against_a_scan():
     of the force; the DRI there, d*, is the least any design in the box can have.  A limit of
     d* + 5 must leave the optimum where it was without one (the DRI is not active, and the
     result reports it, computed exactly); a limit of d* − 0.5 must be ``infeasible`` with
-    the DRI named as violated."""
+    the DRI named as violated, given the time IPOPT needs for its verdict."""
     from dataclasses import replace
 
     from seatopt import seats
@@ -102,6 +102,12 @@ def test_vertical_absorber_with_a_dri_limit_against_a_scan():
     assert free.status == "optimal"
     assert free.objective["value"] == pytest.approx(plain.objective["value"], rel=1e-3)
     assert free.load_cases[0]["dri"] >= d_star * (1 - 1e-3)
-    tight = solve(replace(sizing, axes=(replace(sizing.axes[0], dri_limit=d_star - 0.5),)))
+    # IPOPT's verdict of local infeasibility takes it some 400 iterations here: one local
+    # solve, with the time to reach it
+    tight = solve(
+        replace(sizing, axes=(replace(sizing.axes[0], dri_limit=d_star - 0.5),)),
+        starts=1,
+        time_budget=30.0,
+    )
     assert tight.status == "infeasible"
     assert any(v["constraint"] == "DRI" for v in tight.diagnosis["violated"])

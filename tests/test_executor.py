@@ -407,8 +407,9 @@ def test_cli_options():
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["--workers", "0"], "must be a whole number ≥ 1, got '0'"),
-        (["--workers", "two"], "must be a whole number ≥ 1, got 'two'"),
+        (["--workers", "0"], "--workers: must be a whole number from 1 to"),
+        (["--workers", "two"], "got 'two'"),
+        (["--workers", str(ex_mod.MAX_WORKERS + 1)], f"from 1 to {ex_mod.MAX_WORKERS}, got"),
         (["--workers", "2", "--dask", "tcp://h:8786"], "not allowed with argument"),
     ],
 )
@@ -485,3 +486,61 @@ def test_workers_end_when_their_parent_is_killed():
         for pid in left:  # whatever the outcome, leave no process behind
             with contextlib.suppress(ProcessLookupError):
                 os.kill(pid, signal.SIGKILL)
+
+
+def test_a_checkpoint_resumes_only_its_own_study(tmp_path):
+    """Points saved for one study (problem content, options, version) come back for the
+    same study; another problem's file, another option or a file that records no study is
+    refused, naming what differs, before any point is read."""
+    from seatopt.provenance import study
+
+    a, b = tmp_path / "a.toml", tmp_path / "b.toml"
+    a.write_text('title = "a"\n')
+    b.write_text('title = "b"\n')
+    path = tmp_path / "points.jsonl"
+    mine = study(a, {"points": 12})
+    cp = Checkpoint(path, mine)
+    cp.clear()
+    cp.add("p0", {"value": 1.0})
+    assert Checkpoint(path, study(a, {"points": 12})).load() == {"p0": {"value": 1.0}}
+    with pytest.raises(CheckpointError, match="another study: the problem file's content"):
+        Checkpoint(path, study(b, {"points": 12})).load()
+    with pytest.raises(CheckpointError, match=r"option points \(12 then, 8 now\)"):
+        Checkpoint(path, study(a, {"points": 8})).load()
+    bare = tmp_path / "bare.jsonl"
+    Checkpoint(bare).add("p0", {"value": 1.0})
+    with pytest.raises(CheckpointError, match="records no study"):
+        Checkpoint(bare, mine).load()
+
+
+def test_pareto_resume_of_another_problem_is_refused(tmp_path, capsys):
+    """The front of one problem resumed under another's name (same --out): exit 2, the
+    checkpoint named and the problem file's content given as the difference."""
+    from seatopt.cli import main
+    from seatopt.provenance import study
+
+    out = tmp_path / "front"
+    out.mkdir()
+    other = study("problems/min-peak-transport-80.toml", {"points": 12})
+    Checkpoint(out / "pareto.checkpoint.jsonl", other).add("x", {"status": "error"})
+    argv = ["pareto", "problems/min-peak-transport-50.toml", "--out", str(out), "--resume"]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "pareto.checkpoint.jsonl" in err and "the problem file's content" in err
+    assert "Traceback" not in err
+
+
+def test_solve_writes_what_was_run(tmp_path):
+    """result.json carries the provenance: seatopt's version, the problem path and the
+    SHA-256 of its bytes (hashlib over the file, computed here independently), the date."""
+    import hashlib
+
+    from seatopt import __version__
+    from seatopt.cli import main
+
+    problem = "problems/min-peak-cargo-50.toml"
+    main(["solve", problem, "--json", "--out", str(tmp_path)])
+    prov = json.loads((tmp_path / "result.json").read_text())["provenance"]
+    assert prov["seatopt"] == __version__ and prov["problem"] == problem
+    assert prov["problem_sha256"] == hashlib.sha256(Path(problem).read_bytes()).hexdigest()
+    assert prov["date"].endswith("+00:00") and prov["platform"]["python"]

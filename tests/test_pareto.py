@@ -293,7 +293,14 @@ def test_a_worker_that_dies_stops_the_front_and_resume_finishes(tmp_path, monkey
 def test_front_spec_rules():
     """The minimised and the limited quantity follow from the pair; bad names and pairs are
     refused with the flag named."""
-    sizing = _step_problem()
+    import dataclasses
+
+    from seatopt.sizing import MassModel
+
+    bare = _step_problem()
+    with pytest.raises(ValueError, match="front of mass needs.*mass_model"):
+        pareto.front_spec(bare, "stroke", "mass", 2)
+    sizing = dataclasses.replace(bare, mass_model=MassModel(base=1.0, per_strength=1e-4))
     spec = pareto.front_spec(sizing, "stroke", "peak_g", 3, 0.1, 0.3)
     assert (spec.objective, spec.swept, spec.axes) == ("peak_g", "stroke", ("vertical",))
     assert spec.limits == pytest.approx((0.1, 0.2, 0.3))
@@ -313,11 +320,17 @@ def test_front_spec_rules():
 
 
 def test_variant_sets_the_limit_and_lifts_a_minimised_peak_limit():
-    sizing = _step_problem()
-    axis = sizing.axes[0]
     import dataclasses
 
-    sizing = dataclasses.replace(sizing, axes=(dataclasses.replace(axis, peak_limit=20 * G),))
+    from seatopt.sizing import MassModel
+
+    sizing = _step_problem()
+    axis = sizing.axes[0]
+    sizing = dataclasses.replace(
+        sizing,
+        axes=(dataclasses.replace(axis, peak_limit=20 * G),),
+        mass_model=MassModel(base=1.0, per_strength=1e-4),
+    )
     spec = pareto.front_spec(sizing, "stroke", "peak_g", 3, 0.1, 0.3)
     v = pareto.variant(sizing, spec, 0.1)
     assert v.axes[0].stroke_limit == 0.1 and v.axes[0].peak_limit is None
@@ -414,8 +427,13 @@ def test_design_chart_point_is_the_reports_28_g_seat():
     assert ours["stroke_m"] == pytest.approx(x_d + 900 * 1.3558179483314004 / f_d, rel=0.08)
     assert exact["peak_g"] == pytest.approx(28 * g_r / G, rel=1e-6)
     assert exact["stroke_m"] > x_d
-    mass_front = pareto.front_spec(sizing, "stroke", "mass", 2)
-    assert pareto.design_chart_points(problem, sizing, mass_front) == []
+    import dataclasses
+
+    from seatopt.sizing import MassModel
+
+    priced = dataclasses.replace(sizing, mass_model=MassModel(base=1.0, per_strength=1e-4))
+    mass_front = pareto.front_spec(priced, "stroke", "mass", 2)
+    assert pareto.design_chart_points(problem, priced, mass_front) == []
 
 
 def test_keep_better_ranks_unverified_solves_by_their_violation():

@@ -156,3 +156,29 @@ def test_cli_writes_a_usable_pulse(tmp_path, write_csv):
     assert isinstance(pulse, pulses.Composite)
     assert pulse.delta_v == pytest.approx(float(np.trapezoid(a, t)), rel=0.01)
     assert math.isfinite(pulse.peak)
+
+
+def _half_sine_record(t_from: float, sign: float = 1.0):
+    """A 20 g, 100 ms half-sine sampled at 10 kHz from ``t_from`` (s) to 150 ms."""
+    t = np.arange(round(t_from * 1e4), 1500) * 1e-4
+    a = np.where((t >= 0) & (t <= 0.1), 20 * G_STD * np.sin(np.pi * t / 0.1), 0.0)
+    return t, sign * a
+
+
+def test_a_record_with_pre_trigger_samples_is_fitted_in_its_own_time():
+    """A record that starts 20 ms before the trigger is fitted as the same samples timed
+    from zero are: the same pulse, its onset 20 ms earlier in the record's time (the fit
+    does not depend on the time origin); its velocity change is the half-sine's,
+    2·A·T/π = 12.486 m/s (closed form), and the model overlays the record."""
+    t, a = _half_sine_record(-0.02)
+    fit, from_zero = records.fit_pulse(t, a), records.fit_pulse(t - t[0], a)
+    assert fit.t0 == pytest.approx(from_zero.t0 - 0.02, abs=1e-12)
+    assert fit.pulse == from_zero.pulse and fit.t[0] == pytest.approx(-0.02)
+    assert fit.pulse.delta_v == pytest.approx(2 * 20 * G_STD * 0.1 / math.pi, rel=5e-3)
+    assert fit.residual < 0.01 * 20 * G_STD
+
+
+def test_a_sign_flipped_record_is_refused():
+    """Decelerations are positive: a record mostly below zero is a flipped channel."""
+    with pytest.raises(ValueError, match="mostly negative.*flip its sign"):
+        records.fit_pulse(*_half_sine_record(0.0, sign=-1.0))

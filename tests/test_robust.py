@@ -291,7 +291,7 @@ def test_cli_interrupt_and_resume(tmp_path, monkeypatch, capsys):
     assert "interrupted after 4 of 12 samples" in capsys.readouterr().err
     monkeypatch.setattr(Progress, "update", real_update)
     lines = (tmp_path / "a" / "robust-checkpoint.jsonl").read_text().splitlines()
-    assert len(lines) == 4
+    assert "study" in json.loads(lines[0]) and len(lines) == 1 + 4  # the study, 4 samples
 
     assert main([*argv, "--out", str(tmp_path / "a"), "--resume"]) == 0
     resumed = json.loads(capsys.readouterr().out)

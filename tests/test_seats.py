@@ -366,3 +366,22 @@ def test_from_static_test_csv_in_lbf(write_csv):
 
 def test_static_test_default_smoothing_units():
     assert units.parse("0.1 mm", "length") == pytest.approx(DELTA, rel=REL)
+
+
+def test_symbolic_ramp_derivatives_are_exact_zero_or_one_far_from_the_kink():
+    """d/dz of the softplus ramp w·log(1 + e^(z/w)) is the logistic 1/(1 + e^(−z/w)) and
+    its second derivative σ(1 − σ)/w (closed forms).  At |z| = 10 w both hold to round-off;
+    at |z| = 720 w the exact tail, e^(−720) ≈ 2e-313, is a subnormal number, on which the
+    NLP's sparse factorisation can stall: there the slopes are exactly 0 and 1 and the
+    curvature exactly 0."""
+    w = 1e-3
+    z = ca.SX.sym("z")
+    r = Smooth().ramp(z, w)
+    slope = ca.Function("d", [z], [ca.jacobian(r, z), ca.hessian(r, z)[0]])
+    for a in (10.0, -10.0):
+        sig = 1.0 / (1.0 + math.exp(-a))
+        d1, d2 = (float(v) for v in slope(a * w))
+        assert d1 == pytest.approx(sig, rel=1e-14)
+        assert d2 == pytest.approx(sig * (1 - sig) / w, rel=1e-10)
+    assert [float(v) for v in slope(-720 * w)] == [0.0, 0.0]
+    assert [float(v) for v in slope(720 * w)] == [1.0, 0.0]

@@ -71,11 +71,9 @@ PINNED: dict[str, Pinned] = {
     "min-peak-worked-example.toml": Pinned(18.435547, {"points": 10, "timings": 9}),
     "min-mass-vertical-crushable.toml": Pinned(3.754110),  # 8 in stroke (bound), 15935 N
     # Axis by axis (exact: the axes share nothing), the base once; the longitudinal case's
-    # second deceleration scanned in 0.05 g steps above the first's bound (7623 runs).
-    # Longitudinal 16727 N (18.80 g) at 23.59 Hz, the second deceleration deciding the
-    # stroke (0.1315 m after the first, 0.3048 m after the second); lateral 9605 N at
-    # 14.98 Hz; vertical as min-mass-vertical-crushable.
-    "min-mass-three-axis.toml": Pinned(7.667150, {"fine_step": 0.05 * G * M}),
+    # second deceleration scanned in 0.05 g steps above the first's bound.  The seats
+    # without a break stroke carry their absorbers' capacity up to the stroke limit.
+    "min-mass-three-axis.toml": Pinned(8.055493, {"fine_step": 0.05 * G * M}),
 }
 
 # Solver failures still open at the hand-over (xfail strict: each must start passing, and
@@ -94,7 +92,7 @@ def _cases() -> list:
 
 # Solved in the default run (1-2 s each): cargo 50 ft/s, and transport 50 ft/s, whose
 # optimum lies in a narrow basin at 19.5 Hz that only a window cut at the seat's early
-# unloading verifies (see seatopt.solve._windows).
+# unloading verifies (see seatopt.sizing.exact.run_windows).
 FAST_CASES = ("min-peak-cargo-50.toml", "min-peak-transport-50.toml")
 
 

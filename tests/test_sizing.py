@@ -73,3 +73,49 @@ def test_an_elastic_plastic_seat_without_a_break_stroke_pays_for_its_stroke():
         k = (2 * np.pi * 12.0) ** 2 * M
         expected = 2.0 + 3e-4 * f + f * (0.3048 - f / k) / 2e4
         assert _seat_mass(sizing, values) == pytest.approx(expected, rel=1e-12)
+
+
+def test_an_nlp_iterate_off_the_law_constraints_is_moved_onto_them():
+    """IPOPT stopped early may leave plateau > strength or a break stroke inside the
+    elastic range, which the force law refuses.  The admissible design next to it: the
+    plateau lowered to the strength, the break stroke raised to x_d = F_d/k (k = (2πf)²m),
+    everything else as it was; an admissible design is left alone."""
+    from seatopt import pulses
+    from seatopt.sizing import Axis, LoadCase, Sizing, Var
+    from seatopt.sizing.model import admissible
+
+    params = {"strength": Var(5e3, 3e4), "natural_frequency": Var(5.0, 25.0),
+              "plateau": Var(4e3, 3e4), "break_stroke": Var(0.01, 0.5)}
+    axis = Axis("longitudinal", "elastic-plastic", params, stroke_limit=0.3048)
+    sizing = Sizing(
+        axes=(axis,), load_cases=(LoadCase("c", "longitudinal", pulses.cfr_562(25, 2)),),
+        mass=M, objective="peak_g",
+    )  # fmt: skip
+    off = {"strength": 1.0e4, "natural_frequency": 10.0, "plateau": 1.2e4, "break_stroke": 0.02}
+    got = admissible(sizing, {"longitudinal": off})["longitudinal"]
+    x_d = 1.0e4 / ((2 * np.pi * 10.0) ** 2 * M)
+    assert got["plateau"] == 1.0e4
+    assert got["break_stroke"] == pytest.approx(x_d, rel=1e-8) and got["break_stroke"] > x_d
+    assert (got["strength"], got["natural_frequency"]) == (1.0e4, 10.0)
+    axis.seat(got, M, 1e-4)  # the law takes it
+    ok = {**off, "plateau": 8e3, "break_stroke": 0.3}
+    assert admissible(sizing, {"longitudinal": ok})["longitudinal"] == ok
+
+
+def test_toward_stops_at_the_last_design_that_holds():
+    """descent.toward bisects the segment from a design that holds to one that does not
+    (transport 80 ft/s, strength at 50 % and 10 % of its range: the weak seat overruns
+    its stroke).  Along this segment the designs that hold form one interval (a stronger
+    seat strokes less), so the answer holds and a step of 2/4096 of the segment further,
+    twice the bisection's resolution, does not; from a start that does not hold, None."""
+    from seatopt.sizing.descent import REPAIR_STEPS, toward
+    from seatopt.sizing.exact import FEASIBLE, exact_row
+
+    sizing = build_sizing(load_sizing("problems/min-peak-transport-80.toml"))
+    free = _free_variables(sizing)
+    inside, outside = np.array([0.5, 0.5]), np.array([0.1, 0.5])
+    got = toward(sizing, free, inside, outside)
+    assert got is not None and got.violation <= FEASIBLE
+    beyond = got.s + 2.0 ** (1 - REPAIR_STEPS) * (outside - inside)
+    assert exact_row(sizing, free, beyond).violation > FEASIBLE
+    assert toward(sizing, free, outside, inside) is None

@@ -23,6 +23,14 @@ by at least this fraction (|λ|·scale/|f|): below, IPOPT's multiplier is comple
 round-off, not a price."""
 
 
+def _message(status: str, cand: dict) -> str:
+    said = cand.get("message", cand["stats"]["return_status"])
+    if status == "unverified" and cand["violation"] > FEASIBLE:
+        over = 100 * cand["violation"]
+        return f"no design found meets every limit (the best exceeds one by {over:.3g} %); {said}"
+    return said
+
+
 def _beaten(problem: Sizing, free: list[Free], cand: dict, rows: list[Row]) -> Row | None:
     """The best screened design better than the answer by over :data:`MARGIN` that is
     feasible at its true worst start (re-simulated: the screen's sweep is coarse)."""
@@ -44,6 +52,14 @@ def _named(problem: Sizing, free: list[Free], row: Row) -> dict:
     }
 
 
+def relative_gain(reference: float | None, value: float) -> float | None:
+    """How far ``value`` is below ``reference``, relative; None where either is unknown (a
+    broken seat's objective is infinite)."""
+    if reference is None or not (math.isfinite(reference) and math.isfinite(value)):
+        return None
+    return (reference - value) / abs(reference)
+
+
 def _certificate(problem: Sizing, cand: dict, rows: list[Row]) -> dict:
     """What the answer was checked against: the screen's size, its best feasible design's
     objective and how far the answer is below it."""
@@ -53,7 +69,7 @@ def _certificate(problem: Sizing, cand: dict, rows: list[Row]) -> dict:
         "screened": len(rows),
         "screened_feasible": len(feasible),
         "best_screened": best,
-        "gain_over_screen": None if best is None else (best - cand["objective"]) / best,
+        "gain_over_screen": relative_gain(best, cand["objective"]),
         "verified": cand["verified"],
         "worst_starts": [
             {"peak": e.peak_start, "stroke": e.stroke_start} for e in cand["exact"]
@@ -129,7 +145,7 @@ def result(
         status=status,
         success=status == "optimal",
         verified=cand["verified"],
-        message=cand.get("message", cand["stats"]["return_status"]),
+        message=_message(status, cand),
         x=cand["s"],
         fun=cand["objective"],
         objective={"name": problem.objective, "value": cand["objective"], "unit": unit},

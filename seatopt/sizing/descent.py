@@ -24,7 +24,7 @@ from .exact import FEASIBLE, Row, exact_row
 from .model import Free, Sizing
 from .screen import evaluate
 
-__all__ = ["descend", "repair", "COUNT", "ROUNDS"]
+__all__ = ["descend", "repair", "toward", "COUNT", "ROUNDS"]
 
 COUNT = 12  # screened designs descended
 ROUNDS = 24  # compass rounds: moves and halvings of a step of 1/8 of the box, to 1/2^15
@@ -78,16 +78,25 @@ def repair(problem: Sizing, free: list[Free], candidate: Row, rows: list[Row]) -
     roomy = [r for r in rows if r.violation <= FEASIBLE and r.excess < -1e-2]
     roomy.sort(key=lambda r: float(np.max(np.abs(r.s - candidate.s))))
     for anchor in roomy[:8]:
-        inside = exact_row(problem, free, anchor.s)
-        if inside is None or inside.violation > FEASIBLE:
-            continue
-        lo, hi = 0.0, 1.0  # the segment from the anchor (holds) to the candidate (does not)
-        for _ in range(REPAIR_STEPS):
-            mid = 0.5 * (lo + hi)
-            trial = exact_row(problem, free, anchor.s + mid * (candidate.s - anchor.s))
-            if trial is not None and trial.violation <= FEASIBLE:
-                lo, inside = mid, trial
-            else:
-                hi = mid
-        return inside
+        inside = toward(problem, free, anchor.s, candidate.s)
+        if inside is not None:
+            return inside
     return None
+
+
+def toward(problem: Sizing, free: list[Free], inside: np.ndarray, target: np.ndarray):
+    """The design nearest to ``target`` on the segment from ``inside`` (scaled designs)
+    that holds at its true worst start, by bisection to 1/2^:data:`REPAIR_STEPS` of the
+    segment; None if ``inside`` itself does not hold."""
+    best = exact_row(problem, free, inside)
+    if best is None or best.violation > FEASIBLE:
+        return None
+    lo, hi = 0.0, 1.0
+    for _ in range(REPAIR_STEPS):
+        mid = 0.5 * (lo + hi)
+        trial = exact_row(problem, free, inside + mid * (target - inside))
+        if trial is not None and trial.violation <= FEASIBLE:
+            lo, best = mid, trial
+        else:
+            hi = mid
+    return best

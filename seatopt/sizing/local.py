@@ -22,7 +22,7 @@ from .exact import (
     same_start,
     violation,
 )
-from .model import Free, Sizing, design_values
+from .model import Free, Sizing, admissible, design_values, scaled
 from .nlp import CONVERGED, NARROW_ITER, NLP, Scen, cuts_differ, scenarios
 
 __all__ = ["from_start", "candidate", "better"]
@@ -55,6 +55,10 @@ def from_start(
     backoff: dict = {}
     extra: list = []
     scens = scenarios(problem, exact0, cut=cut)
+    if not cut and cuts_differ(exact0, scens):
+        # the start's own run unloads before its largest stroke, which the memoryless law
+        # of one window cannot follow: cut there from the first round
+        cut, scens = True, scenarios(problem, exact0, cut=True)
     best = None
     method = problem.method
     fallback = True
@@ -124,8 +128,8 @@ def from_start(
 
 def candidate(problem: Sizing, free: list[Free], nlp, w, stats: dict) -> dict:
     """An NLP solution with its exact runs, figures, objective, violation and verdict."""
-    s = np.clip(w[: len(free)], 0.0, 1.0)
-    values = design_values(problem, free, s)
+    values = admissible(problem, design_values(problem, free, np.clip(w[: len(free)], 0, 1)))
+    s = scaled(free, values)
     exact = [exact_case(problem, values, c) for c in problem.load_cases]
     nlp_cases = nlp.figures(w)
     cand = dict(

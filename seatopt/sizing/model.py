@@ -153,6 +153,12 @@ class MassModel:
     sea: float = math.inf
     per_stiffness: float = 0.0
 
+    @property
+    def priced(self) -> bool:
+        """Whether the model weighs anything (with every term zero each seat is 0 kg)."""
+        terms = (self.base, self.per_strength, self.per_stiffness)
+        return any(t != 0 for t in terms) or not math.isinf(self.sea)
+
     def axis_mass(self, seat: seats.ForceLaw, capacity):
         """The mass one axis adds to the base."""
         strength = getattr(seat, "strength", None)
@@ -217,6 +223,26 @@ def design_values(problem: Sizing, free: list[Free], s) -> dict[str, dict]:
     }
     for i, f in enumerate(free):
         out[f.axis][f.name] = f.value(s[i])
+    return out
+
+
+def admissible(problem: Sizing, values: dict[str, dict]) -> dict[str, dict]:
+    """The design nearest to ``values`` (floats) that the force laws admit: an elastic–
+    plastic plateau above its strength is lowered to it, and a break stroke inside the
+    elastic range raised to just past it (a seat then breaks as it yields).  An NLP that
+    IPOPT stops before it converges may leave its iterate off these constraints; the
+    exact simulator judges the admissible design next to it."""
+    out = {name: dict(v) for name, v in values.items()}
+    for axis in problem.axes:
+        v = out[axis.name]
+        if axis.law != "elastic-plastic":
+            continue
+        f_d = axis.family(v["natural_frequency"]) if axis.family else v["strength"]
+        if "plateau" in v:
+            v["plateau"] = min(v["plateau"], f_d)
+        if "break_stroke" in v:
+            x_d = f_d / ((2 * math.pi * v["natural_frequency"]) ** 2 * problem.mass)
+            v["break_stroke"] = max(v["break_stroke"], x_d * (1 + 1e-9))
     return out
 
 

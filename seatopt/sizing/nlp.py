@@ -317,6 +317,12 @@ class NLP:
                 "ipopt.sb": "yes",  # no banner
                 "print_time": 0,
                 "ipopt.tol": 1e-8,
+                # MUMPS's own automatic scaling of the KKT matrix can send a crushable
+                # seat's sequence NLP into delayed pivots that exhaust its workspace: IPOPT
+                # then refactorises with ever more memory, minutes inside one iteration
+                # where no deadline is checked.  IPOPT's gradient scaling of the NLP is
+                # enough (the random suite solves to the same optima without MUMPS's).
+                "ipopt.mumps_scaling": 0,
                 "ipopt.max_iter": 600 if kind == "cold" else WARM_ITER,
                 **(_WARM if kind != "cold" else {"ipopt.mu_strategy": "adaptive"}),
                 **self._options,

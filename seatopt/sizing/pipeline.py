@@ -24,20 +24,23 @@ import time
 from collections.abc import Callable
 from dataclasses import replace
 
+import numpy as np
+
 from .basins import basins
-from .certify import MARGIN, diagnosis, failed, result, unsolved
-from .descent import descend, repair
+from .certify import INFEASIBLE, MARGIN, diagnosis, failed, relative_gain, result, unsolved
+from .descent import descend, repair, toward
 from .exact import FEASIBLE, exact_row
 from .local import better, from_start
-from .model import Sizing, SizingResult, free_variables, scaled
+from .model import Sizing, SizingResult, design_values, free_variables, scaled
+from .nlp import CONVERGED
 from .screen import screen
 
 __all__ = ["solve"]
 
 
 TIME_BUDGET_S = 3.0
-"""Wall time the local solves may take by default (IPOPT stops at it), shared by the axes
-of a problem that loads several."""
+"""Wall time the local solves of one axis may take by default (IPOPT stops at it): the
+axes of a problem are independent sub-problems, each solved as if alone."""
 
 
 def solve(
@@ -68,9 +71,8 @@ def solve(
     progress : callable, optional
         Called with a line per stage (the command line prints them on a terminal).
     time_budget : float
-        Wall time (s) the local solves may take (an axis of several gets the budget left
-        over the axes left); past it none starts and IPOPT stops, and the answer is the
-        best verified design so far.
+        Wall time (s) the local solves of each axis may take; past it none starts and
+        IPOPT stops, and the answer is the best verified design so far.
 
     Returns
     -------
@@ -78,12 +80,10 @@ def solve(
     """
     t_start = time.perf_counter()
     if len({c.axis for c in problem.load_cases}) > 1:
-        subs = _axis_problems(problem)
-        parts = []
-        for k, sub in enumerate(subs):  # the budget left, shared by the axes left
-            left = time_budget - (time.perf_counter() - t_start)
-            share = max(left / (len(subs) - k), 0.25 * time_budget / len(subs))
-            parts.append(solve(sub, starts, max_rounds, verbose, start, progress, share))
+        parts = [
+            solve(sub, starts, max_rounds, verbose, start, progress, time_budget)
+            for sub in _axis_problems(problem)
+        ]
         return _combine(problem, parts, t_start)
     say = progress or (lambda _line: None)
     free = free_variables(problem)
@@ -107,12 +107,20 @@ def solve(
             return result(problem, free, cand, rows, t_start, 0, why)
     best = _local_solves(problem, free, seeds, max_rounds, verbose, say, time_budget)
     exact = _best_exact(problem, free, rows)
+    if best is not None and not best["verified"]:
+        best = _repaired(problem, free, best, exact, rows) or best
     if exact is not None and (
         best is None or not best["verified"] or exact.objective < best["objective"] * (1 - MARGIN)
     ):
         why = "the best descended design, exact at the worst start: no local solve beat it"
         best = unsolved(problem, free, exact, why)
         best["verified"] = True
+    if rows and (best is None or best["violation"] > FEASIBLE):
+        closest = exact_row(problem, free, rows[0].s)  # the least violating design found
+        if closest is not None and (best is None or closest.violation < best["violation"]):
+            said = "no design found meets every limit: the least violating one found"
+            flag = {"infeasible_detected": bool(best and best.get("infeasible_detected"))}
+            best = {**unsolved(problem, free, closest, said), **flag}
     if best is None:
         return failed(problem, "IPOPT failed from every start", t_start)
     return result(problem, free, best, rows, t_start, len(seeds))
@@ -121,7 +129,7 @@ def solve(
 def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dict | None:
     """The best candidate of the local solves from ``seeds`` within the time budget."""
     deadline = time.perf_counter() + budget
-    best, gain = None, 0.0
+    best, gain, verdict = None, 0.0, False
     for k, seed in enumerate(seeds):
         if time.perf_counter() > deadline:
             say(f"time budget of {budget:g} s spent: basins {k + 1} to {len(seeds)} not solved")
@@ -135,9 +143,12 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
             continue
         say(f"local solve {k + 1} of {len(seeds)}: {_cand_text(problem, cand)}")
         if cand["verified"] and seed.violation <= FEASIBLE:
-            gain = max(gain, (seed.objective - cand["objective"]) / abs(seed.objective))
+            gain = max(gain, relative_gain(seed.objective, cand["objective"]) or 0.0)
         if best is None or better(cand, best):
             best = cand
+        verdict = verdict or cand["stats"]["return_status"] in INFEASIBLE
+    if best is not None and verdict and best["violation"] > FEASIBLE:
+        best = {**best, "infeasible_detected": True}  # IPOPT's verdict from one start
     return best
 
 
@@ -150,6 +161,48 @@ def _worth(seed, best: dict | None, gain: float) -> bool:
     if seed.violation > FEASIBLE:
         return False
     return seed.objective * (1.0 - gain) < best["objective"]
+
+
+NEAR = 5e-3
+"""The largest excess over a limit (a fraction of it) of a converged NLP optimum's exact run
+that :func:`_repaired` moves back: the smooth model's error near a kink (the 0.5 % by which
+NLP and exact peaks may differ in a verified answer), not a wrong basin."""
+
+REPAIR_GAP = MARGIN
+"""How far above the NLP optimum's exact objective (relative) its repaired design may lie
+and still be the local solve's answer: the tolerance of the claim ``optimal`` (the same
+0.1 % by which a screened design must beat an answer to unseat it)."""
+
+
+def _repaired(problem: Sizing, free, cand: dict, exact, rows) -> dict | None:
+    """A converged NLP optimum whose exact run exceeds a limit by at most :data:`NEAR`,
+    moved back to the nearest design that holds at its true worst start: on the segment
+    to ``exact`` (the best descended design, which holds) or else to a screened design
+    with room (:func:`seatopt.sizing.descent.repair`).  None if there is none within
+    :data:`REPAIR_GAP` of the optimum's objective."""
+    converged = cand["nlp"] is not None and cand["stats"]["return_status"] in CONVERGED
+    if not (converged and FEASIBLE < cand["violation"] <= NEAR):
+        return None
+    s = np.asarray(cand["s"], dtype=float)
+    fixed = None if exact is None else toward(problem, free, np.asarray(exact.s), s)
+    if fixed is None:
+        start = exact_row(problem, free, s)
+        fixed = None if start is None else repair(problem, free, start, rows)
+    if fixed is None or fixed.violation > FEASIBLE:
+        return None
+    gain = relative_gain(cand["objective"], fixed.objective)
+    if gain is None or -gain > REPAIR_GAP:
+        return None
+    said = (
+        f"the NLP optimum exceeds a limit by {100 * cand['violation']:.2g} % in the exact run; "
+        f"the nearest design that holds, {max(-gain, 0.0):.1e} above it"
+    )
+    values = design_values(problem, free, fixed.s)
+    return {
+        **cand,
+        **dict(s=fixed.s, values=values, exact=fixed.exact, objective=fixed.objective),
+        **dict(violation=fixed.violation, verified=True, message=said),
+    }
 
 
 def _best_exact(problem: Sizing, free, rows):

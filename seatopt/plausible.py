@@ -1,0 +1,62 @@
+"""Physical sense: the range of occupants, pulses and states seatopt accepts.
+
+A value outside these ranges is almost always a slip (a mass in grams, a pulse in m/s²
+read as g, a record with its sign flipped) and the simulator would return numbers for it
+anyway; it is refused with the rule instead.  The ranges are wide: every aircraft crash
+pulse, sled test and occupant from an infant to a loaded cargo pallet lies inside them.
+"""
+
+from __future__ import annotations
+
+import math
+
+from .units import G0
+
+__all__ = ["MASS_RANGE_KG", "MAX_DELTA_V", "MAX_PEAK_G", "check_mass", "check_pulse"]
+
+MASS_RANGE_KG = (1.0, 1000.0)
+"""The occupant (or item of mass) a seat restrains, kg."""
+
+MAX_DELTA_V = 200.0
+"""The largest velocity change of a crash pulse, m/s (390 knots)."""
+
+MAX_PEAK_G = 1000.0
+"""The largest floor deceleration of a pulse, in g."""
+
+
+def check_mass(mass: float, where: str) -> None:
+    """Refuse an occupant mass outside :data:`MASS_RANGE_KG` (``where``, if given, names
+    the key)."""
+    lo, hi = MASS_RANGE_KG
+    if not lo <= mass <= hi:
+        prefix = f"{where}: " if where else ""
+        raise ValueError(
+            f"{prefix}occupant mass {mass:g} kg is outside {lo:g}–{hi:g} kg "
+            f"({mass / 0.45359237:g} lb): check its unit"
+        )
+
+
+def check_pulse(pulse, where: str, crash: bool = True) -> None:
+    """Refuse a pulse whose peak exceeds :data:`MAX_PEAK_G` or is not a number; with
+    ``crash`` (a crash pulse of a problem file or a record) also one whose velocity change
+    exceeds :data:`MAX_DELTA_V` or is not positive (decelerations are positive in seatopt:
+    a record mostly below zero has its sign flipped).  A bare simulation may be driven by
+    a long step (the report's Fig. 28) or by a zero pulse at an impact speed ``v0``."""
+    peak, dv = pulse.peak, pulse.delta_v
+    if not (math.isfinite(peak) and math.isfinite(dv)):
+        raise ValueError(f"{where}: the pulse's peak or velocity change is not a number")
+    if peak / G0 > MAX_PEAK_G:
+        raise ValueError(
+            f"{where}: pulse peak {peak / G0:.4g} g exceeds {MAX_PEAK_G:g} g: check its unit "
+            "(m/s² read as g?)"
+        )
+    if crash and dv > MAX_DELTA_V:
+        raise ValueError(
+            f"{where}: pulse velocity change {dv:.4g} m/s exceeds {MAX_DELTA_V:g} m/s: check "
+            "its units and duration"
+        )
+    if crash and dv <= 0:
+        raise ValueError(
+            f"{where}: pulse velocity change {dv:.4g} m/s is not positive: decelerations are "
+            "positive in seatopt (a record mostly below zero has its sign flipped)"
+        )
