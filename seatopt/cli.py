@@ -18,6 +18,8 @@ from .units import G0
 
 __all__ = ["main"]
 
+FIGURE_FORMATS = ("png", "svg", "pdf")
+
 
 def _plot_step(pulse) -> float:
     """Output spacing for a time-history plot: about 2000 points over the pulse."""
@@ -55,10 +57,11 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
         write_atomic(out / "simulation.json", json.dumps(summary, indent=2))
-        fig = time_history(tr, title=problem.title)
-        save_figure(fig, out / "time-history.png")
+        figure = out / f"time-history.{args.format}"
+        save_figure(time_history(tr, title=problem.title), figure)
+        write_atomic(out / "time-history.csv", tr.to_csv())
         if not args.json:
-            print(f"\nwrote {out / 'simulation.json'} and {out / 'time-history.png'}")
+            print(f"\nwrote {out / 'simulation.json'}, {figure} and {out / 'time-history.csv'}")
     return 1 if tr.broke else 0
 
 
@@ -103,7 +106,8 @@ def _cmd_solve(args: argparse.Namespace) -> int:
         out = Path(args.out)
         out.mkdir(parents=True, exist_ok=True)
         write_atomic(out / "result.json", json.dumps(summary, indent=2))
-        written = _solution_plots(sizing, result, out)
+        figures, tables = _solution_plots(sizing, result, out, args.format)
+        written = figures + tables
         if not args.json:
             print(f"\nwrote {out / 'result.json'}" + "".join(f", {w}" for w in written))
     return 0 if result.status == "optimal" else 1
@@ -207,14 +211,18 @@ def _print_diagnosis(diagnosis: dict | None) -> None:
         print(f"  physical limit    {lim['load_case']}: {lim['text']}")
 
 
-def _solution_plots(sizing, result, out: Path) -> list[str]:
+def _solution_plots(sizing, result, out: Path, fmt: str = "png") -> tuple[list[str], list[str]]:
+    """Each load case's exact time history at the answer (worst secondary start): a
+    figure ``time-history-N.<fmt>`` with the stroke limit and the design drawn, and the
+    same run as ``time-history-N.csv``.  Returns (figures, tables)."""
     from .plots import time_history
     from .simulate import simulate
     from .sizing.exact import scenario_pulse as _scenario_pulse
 
-    written = []
+    figures: list[str] = []
+    tables: list[str] = []
     if not result.design:
-        return written
+        return figures, tables
     for i, (case, lc) in enumerate(zip(sizing.load_cases, result.load_cases, strict=True)):
         axis = sizing.axis(case.axis)
         seat = axis.seat(result.design[axis.name], sizing.mass, 1e-4)
@@ -228,11 +236,38 @@ def _solution_plots(sizing, result, out: Path) -> list[str]:
             g=sizing.g,
             dt_out=_plot_step(pulse),
         )
-        fig = time_history(tr, title=f"{case.name}: optimum, exact simulation")
-        path = out / f"time-history-{i + 1}.png"
+        fig = time_history(
+            tr,
+            title=f"{case.name}: optimum, exact simulation",
+            stroke_limit=axis.stroke_limit,
+            design=_design_text(result.design[axis.name], sizing.mass * sizing.g),
+        )
+        path = out / f"time-history-{i + 1}.{fmt}"
         save_figure(fig, path)
-        written.append(str(path))
-    return written
+        figures.append(str(path))
+        table = out / f"time-history-{i + 1}.csv"
+        write_atomic(table, tr.to_csv())
+        tables.append(str(table))
+    return figures, tables
+
+
+_FORCES = ("strength", "plateau", "preload", "crush_force")
+_LENGTHS = ("break_stroke", "stroke")
+
+
+def _design_text(design: dict, weight: float) -> str:
+    """A design's parameters on one line: forces in N and g of the occupant's weight,
+    lengths in mm, frequencies in Hz."""
+    parts = []
+    for name, value in design.items():
+        label = name.replace("_", " ")
+        if name in _FORCES:
+            parts.append(f"{label} {value:.5g} N ({value / weight:.3g} g)")
+        elif name in _LENGTHS:
+            parts.append(f"{label} {value * 1e3:.4g} mm")
+        elif name.endswith("frequency"):
+            parts.append(f"{label} {value:.4g} Hz")
+    return ", ".join(parts)
 
 
 def _cmd_pulses(args: argparse.Namespace) -> int:
@@ -279,14 +314,20 @@ def _parser(verb: str | None = None) -> argparse.ArgumentParser:
     sim = sub.add_parser("simulate", help="simulate a problem's seat through its pulse, exactly")
     sim.add_argument("problem", help="problem file (TOML), e.g. problems/transport-80.toml")
     sim.add_argument("--json", action="store_true", help="print the result as JSON")
-    sim.add_argument("--out", help="folder for simulation.json and time-history.png")
+    sim.add_argument(
+        "--out", help="folder for simulation.json, time-history.csv and the time-history figure"
+    )
+    sim.add_argument("--format", choices=FIGURE_FORMATS, default="png", help="figure format")
     sim.set_defaults(func=_cmd_simulate)
     so = sub.add_parser("solve", help="size a seat: the optimum of a sizing problem, verified")
     so.add_argument(
         "problem", help="sizing problem (TOML), e.g. problems/min-peak-transport-80.toml"
     )
     so.add_argument("--json", action="store_true", help="print the result as JSON")
-    so.add_argument("--out", help="folder for result.json and time-history plots")
+    so.add_argument(
+        "--out", help="folder for result.json and each load case's time history (figure, CSV)"
+    )
+    so.add_argument("--format", choices=FIGURE_FORMATS, default="png", help="figure format")
     so.set_defaults(func=_cmd_solve)
     pl = sub.add_parser("pulses", help="list the preset pulses (Table I, 14 CFR x.562)")
     pl.set_defaults(func=_cmd_pulses)

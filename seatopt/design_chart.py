@@ -55,7 +55,7 @@ from scipy import signal
 from scipy.optimize import minimize_scalar
 
 from . import formulas, pulses, seats
-from .executor import save_figure
+from .executor import default_out, save_figure
 from .problem import Accel, ForceOrG, Frequency, Mass, Time, describe_errors
 from .simulate import simulate
 from .units import G0, UnitError, parse
@@ -820,7 +820,7 @@ def _handler(args: argparse.Namespace) -> int:
         print(f"({res.simulations} exact simulations)")
     for note in res.notes:
         print(f"warning: {note}", file=sys.stderr)
-    out = Path(args.out) if args.out else Path("out") / Path(args.config).stem
+    out = Path(args.out) if args.out else default_out("design-chart", args.config)
     paths = write_outputs(res, out)
     print("wrote " + ", ".join(str(p) for p in paths))
     return 0
@@ -835,5 +835,7 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "config", help="design-chart file (TOML), e.g. problems/design-chart-transport-80.toml"
     )
-    p.add_argument("--out", help="folder for the PNG and CSVs (default out/<config name>)")
+    p.add_argument(
+        "--out", help="folder for the PNG and CSVs (default out/design-chart-<config name>)"
+    )
     p.set_defaults(func=_handler)

@@ -450,8 +450,10 @@ class Executor:
         1 (default): run each call in this process, when its result is asked for.  More:
         a :class:`concurrent.futures.ProcessPoolExecutor` of that many processes.
     dask : str, optional
-        Address of a Dask distributed scheduler (``"tcp://host:8786"``); the calls go to
-        its workers through :class:`distributed.Client` (``workers`` is then ignored).
+        Address of a Dask distributed scheduler (``"tcp://host:8786"``), or ``"local"`` /
+        ``"local:N"`` for a :class:`distributed.LocalCluster` of N worker processes on this
+        machine (its cores by default); the calls go to the workers through
+        :class:`distributed.Client` (``workers`` is then ignored).
         Needs the ``cluster`` extra: ``pip install 'seatopt[cluster]'``; the workers must
         have seatopt installed.
     preload : tuple of str
@@ -491,10 +493,10 @@ class Executor:
         self.workers = workers
         self.dask = dask
         self._pool = None
-        self._client = None
+        self._client = self._cluster = None
         self._starter: threading.Thread | None = None
         if dask is not None:
-            self._client = _dask_client(dask)
+            self._client, self._cluster = _dask_client(dask)
         elif workers > 1:
             self._pool = _process_pool(workers, preload)
             # The fork server's imports take 1-2 s of one core: started in the
@@ -566,6 +568,9 @@ class Executor:
         if self._client is not None:
             self._client.close()
             self._client = None
+        if self._cluster is not None:
+            self._cluster.close()
+            self._cluster = None
 
     def __enter__(self) -> Executor:
         return self
@@ -603,15 +608,40 @@ def _process_pool(workers: int, preload: tuple[str, ...]):
 _DASK_TIMEOUT = 30.0  # s to reach a scheduler before giving up
 
 
-def _dask_client(address: str):
+def _local_workers(address: str) -> int | None:
+    """N of ``local`` or ``local:N`` (the machine's cores for ``local``); None otherwise."""
+    if address != "local" and not address.startswith("local:"):
+        return None
+    text = address.partition(":")[2] or str(os.cpu_count() or 1)
     try:
-        from distributed import Client
+        n = int(text)
+    except ValueError:
+        n = 0
+    if not 1 <= n <= MAX_WORKERS:
+        raise ValueError(
+            f"--dask {address}: local:N needs a whole number N from 1 to {MAX_WORKERS}"
+        )
+    return n
+
+
+def _dask_client(address: str):
+    """A client of the scheduler at ``address``, or of a :class:`distributed.LocalCluster`
+    of N single-threaded worker processes started here for ``local[:N]``: (client, the
+    cluster to close with it or None)."""
+    local = _local_workers(address)
+    try:
+        from distributed import Client, LocalCluster
     except ImportError:
         raise RuntimeError(
             "executor: --dask needs the 'distributed' package: pip install 'seatopt[cluster]'"
         ) from None
+    if local is not None:
+        cluster = LocalCluster(
+            n_workers=local, threads_per_worker=1, processes=True, dashboard_address=None
+        )
+        return Client(cluster), cluster
     try:
-        return Client(address, timeout=_DASK_TIMEOUT)
+        return Client(address, timeout=_DASK_TIMEOUT), None
     except (OSError, TimeoutError) as exc:
         raise RuntimeError(
             f"executor: cannot reach the Dask scheduler at {address!r} ({exc})"
@@ -783,6 +813,13 @@ def _collect(fut, key: str, checkpoint: Checkpoint | None, result: SweepResult) 
 # --------------------------------------------------------------------------- CLI options
 
 
+def default_out(verb: str, source: str | os.PathLike | None = None) -> Path:
+    """Where a verb writes without ``--out``: ``out/<verb>-<problem stem>`` (``out/<verb>``
+    without a problem), never the committed ``reports/``, which only an explicit ``--out``
+    (``make charts``, ``make reports``) rewrites."""
+    return Path("out") / (verb if source is None else f"{verb}-{Path(source).stem}")
+
+
 def whole_number(lo: int, hi: int | None = None):
     """An argparse type: a whole number in [lo, hi] (no upper limit if ``hi`` is None), or
     argparse's usage error naming the flag, the value and the range."""
@@ -819,7 +856,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     where.add_argument(
         "--dask",
         metavar="ADDRESS",
-        help="send the points to a Dask distributed scheduler, e.g. tcp://host:8786",
+        help="send the points to a Dask distributed scheduler, e.g. tcp://host:8786, or to "
+        "local[:N], a local cluster of N worker processes started for this run",
     )
     parser.add_argument(
         "--resume",

@@ -34,7 +34,7 @@ from scipy.optimize import brentq, minimize_scalar  # noqa: E402
 
 from . import design_chart as dc  # noqa: E402
 from . import formulas, pulses, seats  # noqa: E402
-from .executor import save_figure  # noqa: E402
+from .executor import default_out, save_figure  # noqa: E402
 from .simulate import simulate  # noqa: E402
 from .units import G_REPORT  # noqa: E402
 
@@ -1257,11 +1257,12 @@ def _readme_exact(res: dc.DesignChart | None) -> list[str]:
 
 def _handler(args: argparse.Namespace) -> int:
     t0 = time.perf_counter()
-    timings = write_charts(args.out)
+    out = args.out or default_out("charts")
+    timings = write_charts(out)
     for name, sec in timings.items():
         print(f"  {name:14s} {sec:6.2f} s")
     print(
-        f"wrote {len(CHARTS)} charts, the design chart and README.md to {args.out} "
+        f"wrote {len(CHARTS)} charts, the design chart and README.md to {out} "
         f"in {time.perf_counter() - t0:.1f} s"
     )
     return 0
@@ -1272,5 +1273,7 @@ def register(subparsers: Any) -> None:
     p = subparsers.add_parser(
         "charts", help="regenerate NACA Report 1332's charts, their data and numbers table"
     )
-    p.add_argument("--out", default="reports/naca1332", help="output folder")
+    p.add_argument(
+        "--out", help="output folder (default out/charts; make charts: reports/naca1332)"
+    )
     p.set_defaults(func=_handler)

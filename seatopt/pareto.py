@@ -47,10 +47,8 @@ A warm-started point follows its neighbour's basin, which need not be the best o
 its own limit.  Once every point is started, each point first solved from a neighbour is
 solved once more cold, with all the problem's starts, and the better of the two is kept
 (noted under ``check``; ``check=False`` skips this); the repairs above wait for the
-checks.  Measured on the 14 shipped fronts of 8 points (session 7): the cold solve was
-better by more than 0.1 % at 15 of the 112 points (0.14-3.9 %; transport 50 ft/s by
-0.65-1.12 % at four points, the three-axis seat by 3.9 % at 11.1 in) and worse at 5, by
-up to 0.3 %.
+checks.  Either start can end in the better basin (on the shipped fronts each does at
+some points), so neither alone is enough.
 
 Marks
 -----
@@ -1296,13 +1294,13 @@ def settings(problem: SizingProblem, sizing: Sizing, x=None, y=None, points=None
 
 
 def _cmd_pareto(args: argparse.Namespace) -> int:
-    from .executor import Checkpoint, executor_from_args
+    from .executor import Checkpoint, default_out, executor_from_args
     from .provenance import provenance, run_options, study
 
     problem = load_sizing(args.problem)
     sizing = build_sizing(problem)
     spec = settings(problem, sizing, args.x, args.y, args.points, args.range)
-    out = Path(args.out or Path("out") / f"pareto-{Path(args.problem).stem}")
+    out = Path(args.out or default_out("pareto", args.problem))
     out.mkdir(parents=True, exist_ok=True)
     with executor_from_args(args) as ex:
         front = pareto(

@@ -17,10 +17,18 @@ __all__ = ["time_history"]
 _MARKED = ("yield", "crush", "bottoming", "preload", "unloading", "break", "contact")
 
 
-def time_history(tr: Trajectory, title: str = "") -> Figure:
+def time_history(
+    tr: Trajectory,
+    title: str = "",
+    stroke_limit: float | None = None,
+    design: str = "",
+) -> Figure:
     """Floor and occupant deceleration, distortion, energies and the force–distortion loop.
 
     Deceleration in g (``tr.g``), time in ms, distortion in mm and inches, energy in J.
+    The force law's events are drawn as labelled lines; ``stroke_limit`` (m), if given,
+    on the distortion panel, and ``design`` (a line of text: the seat's parameters) under
+    the title.
     """
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5), constrained_layout=True)
     t_ms = tr.t * 1e3
@@ -35,9 +43,7 @@ def time_history(tr: Trajectory, title: str = "") -> Figure:
         ms=6,
         label=f"peak {tr.peak_g:.1f} g at {tr.peak_time * 1e3:.0f} ms",
     )
-    for e in tr.events:
-        if e.kind in _MARKED:
-            ax.axvline(e.t * 1e3, color="0.8", lw=0.8, zorder=0)
+    _event_lines(ax, tr)
     ax.set(xlabel="time (ms)", ylabel="deceleration (g)", title="Deceleration")
     ax.legend(loc="best", fontsize=8)
 
@@ -45,6 +51,14 @@ def time_history(tr: Trajectory, title: str = "") -> Figure:
     ax.plot(t_ms, tr.x * 1e3, color="C0", lw=1.8, label="distortion x")
     ax.plot(t_ms, tr.x_max * 1e3, color="C0", lw=1.0, ls="--", label="largest so far")
     ax.axhline(tr.max_stroke * 1e3, color="C0", lw=0.6, ls=":")
+    if stroke_limit is not None:
+        ax.axhline(
+            stroke_limit * 1e3,
+            color="C3",
+            lw=1.2,
+            ls="--",
+            label=f"stroke limit {stroke_limit * 1e3:.0f} mm ({stroke_limit / 0.0254:.1f} in)",
+        )
     ax.set(
         xlabel="time (ms)",
         ylabel="distortion (mm)",
@@ -80,5 +94,26 @@ def time_history(tr: Trajectory, title: str = "") -> Figure:
     for a in axes.flat:
         a.grid(True, alpha=0.3)
     verdict = "BROKE" if tr.broke else ("bottomed" if tr.bottomed else "held")
-    fig.suptitle(title or f"Seat response: {verdict}", fontsize=12)
+    heading = title or f"Seat response: {verdict}"
+    fig.suptitle(heading + (f"\n{design}" if design else ""), fontsize=12)
     return fig
+
+
+def _event_lines(ax, tr: Trajectory, most: int = 12) -> None:
+    """A thin line at each event of the force law, labelled with its kind at the top (the
+    first ``most`` of them; later ones unlabelled, so that labels never pile up)."""
+    marked = [e for e in tr.events if e.kind in _MARKED]
+    for k, e in enumerate(marked):
+        ax.axvline(e.t * 1e3, color="0.8", lw=0.8, zorder=0)
+        if k < most:
+            ax.text(
+                e.t * 1e3,
+                1.0,
+                f" {e.kind}",
+                transform=ax.get_xaxis_transform(),
+                rotation=90,
+                va="top",
+                ha="right",
+                fontsize=7,
+                color="0.4",
+            )

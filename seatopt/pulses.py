@@ -386,6 +386,11 @@ def _numeric_peak(pulse: Pulse) -> float:
     return best
 
 
+MAX_SECONDARIES = 20
+"""The most secondary pulses a composite takes: the report's model has one or two, and
+each adds an event and a corner to every simulation of the pulse."""
+
+
 @dataclass(frozen=True)
 class Composite(Pulse):
     """A base pulse plus secondary half-sine pulses (the report's Fig. 10 model).
@@ -399,6 +404,11 @@ class Composite(Pulse):
 
     def __post_init__(self):
         object.__setattr__(self, "secondaries", tuple(self.secondaries))
+        if len(self.secondaries) > MAX_SECONDARIES:
+            raise ValueError(
+                f"composite pulse: {len(self.secondaries)} secondaries, at most "
+                f"{MAX_SECONDARIES} (a measured record is a Record, not a sum of half-sines)"
+            )
 
     @property
     def start(self) -> float:  # type: ignore[override]

@@ -627,8 +627,9 @@ def build_report(
     pulses_png = _pulse_figure(sizing, record)
     write_atomic(out / "pulses.png", pulses_png)
     written.append(out / "pulses.png")
-    histories = [Path(p) for p in _solution_plots(sizing, SizingResult(**record), out)]
-    written += histories
+    figures, tables = _solution_plots(sizing, SizingResult(**record), out)
+    histories = [Path(p) for p in figures]
+    written += histories + [Path(p) for p in tables]
     title = problem.title or Path(path).stem
     blocks = [
         Block("h1", title),
@@ -666,9 +667,9 @@ def build_report(
 
 
 def _cmd_report(args: argparse.Namespace) -> int:
-    from .executor import executor_from_args
+    from .executor import default_out, executor_from_args
 
-    out = Path(args.out or Path("reports") / Path(args.problem).stem)
+    out = Path(args.out or default_out("report", args.problem))
     try:
         with executor_from_args(args) as ex:
             written = build_report(
@@ -690,7 +691,7 @@ def register(subparsers: Any) -> None:
         "report", help="an HTML and Markdown engineering report of a sizing problem"
     )
     p.add_argument("problem", help="sizing problem (TOML)")
-    p.add_argument("--out", help="the report's folder (default reports/<problem>)")
+    p.add_argument("--out", help="the report's folder (default out/report-<problem>)")
     p.add_argument(
         "--points",
         type=whole_number(2, MAX_POINTS),

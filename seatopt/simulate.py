@@ -121,6 +121,27 @@ class Trajectory:
         scale = max(np.max(np.abs(lhs)), np.max(np.abs(rhs)), 1e-30)
         return float(np.max(np.abs(lhs - rhs)) / scale)
 
+    def to_csv(self) -> str:
+        """The time history as CSV, a row per output time, units in the header (SI, and
+        decelerations in g of ``self.g`` as well)."""
+        columns = {
+            "time (s)": self.t,
+            "floor deceleration (g)": self.floor / self.g,
+            "occupant deceleration (g)": self.occupant / self.g,
+            "distortion (m)": self.x,
+            "distortion rate (m/s)": self.v,
+            "seat force (N)": self.force,
+            "work of the floor (J)": self.work + self.initial_stored,
+            "kinetic energy (J)": self.kinetic,
+            "stored energy (J)": self.stored,
+            "plastic work (J)": self.plastic,
+            "viscous work (J)": self.viscous,
+        }
+        rows = np.column_stack(list(columns.values()))
+        lines = [",".join(columns)]
+        lines += [",".join(f"{v:.10g}" for v in row) for row in rows]
+        return "\n".join(lines) + "\n"
+
     def summary(self) -> dict:
         """Headline figures, SI and g."""
         return {

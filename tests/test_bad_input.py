@@ -180,6 +180,13 @@ CASES = {
     ),
     "cfr part": (lambda tmp: pulses.cfr_562(24, 1), "14 CFR 24.562 test 1 (other): no such"),
     "cfr test": (lambda tmp: pulses.cfr_562(25, 3), "14 CFR 25.562 test 3 (other): no such"),
+    "a thousand secondaries": (
+        lambda tmp: pulses.composite(
+            pulses.half_sine("10 g", "0.1 s"),
+            *(pulses.half_sine("1 g", "1 ms", f"{k * 0.1} ms") for k in range(1000)),
+        ),
+        "1000 secondaries, at most 20",
+    ),
     "v0 not a number": (
         lambda tmp: simulate(_seat(), pulses.half_sine("10 g", "0.1 s"), v0=float("nan")),
         "v0 must be finite",

@@ -159,6 +159,27 @@ def test_cli(capsys):
     assert out["peak_bound"]["peak_g"] < 20.0
 
 
+def test_cli_on_a_sizing_problem_bounds_every_load_case_at_its_axis_limits(capsys):
+    """A sizing problem: each load case against its own axis's limits.  The three-axis
+    problem's vertical case is bounded at its 8 in stroke and 20 g tolerance (the ideal
+    seat meets both there: a verified design exists, 8.05549 kg pinned in test_shipped),
+    and the shipped transport 80 ft/s optimum, 15.3722 g with 1 ft, lies above its bound."""
+    ap = argparse.ArgumentParser()
+    sub = ap.add_subparsers()
+    bounds.register(sub)
+    args = ap.parse_args(["bound", "problems/min-mass-three-axis.toml", "--dt", "1 ms", "--json"])
+    code = args.func(args)
+    out = json.loads(capsys.readouterr().out)
+    vertical = [c for c in out["load_cases"] if "stroke_bound" in c]
+    assert code == 0 and vertical and all(c["feasible"] for c in vertical)
+    assert vertical[0]["peak_bound"]["stroke_m"] == pytest.approx(8 * 0.0254)
+    args = ap.parse_args(["bound", "problems/min-peak-transport-80.toml", "--json"])
+    assert args.func(args) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["peak_bound"]["stroke_m"] == pytest.approx(0.3048)
+    assert out["peak_bound"]["peak_g"] < 15.3722
+
+
 # --------------------------------------------------------------------------- any seat
 
 

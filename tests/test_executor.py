@@ -544,3 +544,17 @@ def test_solve_writes_what_was_run(tmp_path):
     assert prov["seatopt"] == __version__ and prov["problem"] == problem
     assert prov["problem_sha256"] == hashlib.sha256(Path(problem).read_bytes()).hexdigest()
     assert prov["date"].endswith("+00:00") and prov["platform"]["python"]
+
+
+def test_dask_local_starts_and_stops_its_own_cluster(tmp_path):
+    """--dask local:2: a LocalCluster of 2 worker processes, the same sweep results as in
+    this process, and nothing left running once the executor closes; local:0 is refused
+    with the flag and the rule."""
+    pytest.importorskip("distributed")
+    with Executor(dask="local:2") as ex:
+        assert ex.kind == "dask" and len(ex._client.scheduler_info()["workers"]) == 2
+        _check(sweep(_root, ITEMS, executor=ex))
+        cluster = ex._cluster
+    assert ex._client is None and cluster.status.name == "closed"
+    with pytest.raises(ValueError, match="--dask local:0: local:N needs a whole number N"):
+        Executor(dask="local:0")

@@ -46,6 +46,30 @@ def test_cli_simulate_worked_example(tmp_path, capsys):
     assert json.loads((tmp_path / "simulation.json").read_text())["peak_g"] == out["peak_g"]
 
 
+def test_the_time_history_comes_as_csv_and_in_the_format_asked(tmp_path, capsys):
+    """simulate --out writes the time history as CSV beside the figure: its columns are
+    the run's (the largest distortion is the run's stroke; the occupant's peak is the
+    28 g of this seat, as above), its energies balance (work of the floor = kinetic +
+    stored + plastic + viscous, the energy equation) and --format svg / pdf write those
+    formats (their files' magic)."""
+    import numpy as np
+
+    for fmt, magic in (("svg", b"<?xml"), ("pdf", b"%PDF")):
+        out = tmp_path / fmt
+        argv = ["simulate", "problems/transport-80.toml", "--out", str(out), "--format", fmt]
+        assert main(argv) == 0
+        assert (out / f"time-history.{fmt}").read_bytes().startswith(magic)
+    capsys.readouterr()
+    table = np.genfromtxt(tmp_path / "svg" / "time-history.csv", delimiter=",", names=True)
+    summary = json.loads((tmp_path / "svg" / "simulation.json").read_text())
+    assert table["distortion_m"].max() == pytest.approx(summary["max_stroke_m"], rel=1e-6)
+    assert table["occupant_deceleration_g"].max() == pytest.approx(28.0, rel=1e-6)
+    balance = table["kinetic_energy_J"] + table["stored_energy_J"] + table["plastic_work_J"]
+    balance += table["viscous_work_J"]
+    scale = table["work_of_the_floor_J"].max()
+    assert np.max(np.abs(table["work_of_the_floor_J"] - balance)) < 1e-6 * scale
+
+
 def test_version_and_help():
     res = subprocess.run(
         [sys.executable, "-m", "seatopt.cli", "--version"],
@@ -181,6 +205,7 @@ def test_cli_solve_shipped_problem(tmp_path, capsys):
     limit = bounds.peak_bound(pulses.table_i("transport", 80), "12 in", dt=5e-4, scheme="relaxed")
     assert out["objective"]["value"] >= limit.peak_g
     assert (tmp_path / "result.json").exists() and (tmp_path / "time-history-1.png").exists()
+    assert (tmp_path / "time-history-1.csv").read_text().startswith("time (s),")
 
 
 def test_cli_solve_interrupted_exits_130(tmp_path, capsys, monkeypatch):

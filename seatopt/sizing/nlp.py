@@ -474,9 +474,8 @@ EPS = (5e-3, 1e-4)  # kink smoothing of the NLP, as a fraction of the elastic di
 NARROW_ITER = 60
 
 
-# A single window's narrow stage takes 9-28 iterations on the shipped problems (session 6,
-# every converged one); one that needs more has failed (the duplex seat's pursued probe
-# ran to the cap, 100 before, 0.57 s), and the wide answer is kept.
+# A single window's narrow stage converges in a few dozen iterations on the shipped
+# problems; one that needs more than the cap has failed, and the wide answer is kept.
 _NARROW_CAP = 50
 
 
