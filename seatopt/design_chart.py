@@ -38,7 +38,6 @@ import argparse
 import csv
 import math
 import sys
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -56,7 +55,16 @@ from scipy.optimize import minimize_scalar
 
 from . import formulas, pulses, seats
 from .executor import default_out, save_figure
-from .problem import Accel, ForceOrG, Frequency, Mass, Time, describe_errors
+from .problem import (
+    Accel,
+    ForceOrG,
+    Frequency,
+    Mass,
+    ProblemError,
+    Time,
+    describe_errors,
+    read_toml,
+)
 from .simulate import simulate
 from .units import G0, UnitError, parse
 
@@ -328,11 +336,9 @@ def load(path: str | Path) -> DesignConfig:
     """
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
-    except OSError as exc:
-        raise DesignChartError(f"{path}: cannot read the file ({exc.strerror})") from None
-    except tomllib.TOMLDecodeError as exc:
-        raise DesignChartError(f"{path}: not valid TOML: {exc}") from None
+        data = read_toml(path)
+    except ProblemError as exc:
+        raise DesignChartError(str(exc)) from None
     return from_dict(data, source=str(path))
 
 

@@ -180,7 +180,18 @@ def _load(path: str | Path, model, build):
     """Read TOML, validate it with ``model``, and build it once with ``build`` so that
     physical inconsistencies are reported with the file's name too."""
     path = Path(path)
-    data = _read_toml(path)
+    data = read_toml(path)
+    sizing = "axes" in data
+    if model is SizingProblem and not sizing:
+        raise ProblemError(
+            f"{path}: not a sizing problem (it has no [axes] table): `seatopt simulate` runs "
+            "a problem with one [seat] and [pulse]"
+        )
+    if model is not SizingProblem and sizing:
+        raise ProblemError(
+            f"{path}: a sizing problem (it has [axes]): `seatopt solve` sizes it; `simulate` "
+            "runs a problem with one [seat] and [pulse]"
+        )
     data["source"] = str(path)
     try:
         problem = model.model_validate(data)
@@ -432,10 +443,12 @@ def load_sizing(path: str | Path) -> SizingProblem:
 
 def is_sizing(path: str | Path) -> bool:
     """Whether a problem file is a sizing problem (it has ``[axes]``)."""
-    return "axes" in _read_toml(Path(path))
+    return "axes" in read_toml(Path(path))
 
 
-def _read_toml(path: Path) -> dict:
+def read_toml(path: Path) -> dict:
+    """A TOML file's content; a :class:`ProblemError` naming the file if it cannot be read,
+    is not UTF-8, is not TOML or nests too deeply."""
     try:
         return tomllib.loads(path.read_text(encoding="utf-8"))
     except OSError as exc:

@@ -512,7 +512,8 @@ def _cmd_fit_pulse(args: argparse.Namespace) -> int:
     try:
         fit = fit_pulse(args.record, cfc=args.cfc, max_secondaries=args.max_secondaries)
     except ValueError as exc:
-        print(f"seatopt fit-pulse: {args.record}: {exc}", file=sys.stderr)
+        where = "" if str(exc).startswith(str(args.record)) else f"{args.record}: "
+        print(f"seatopt fit-pulse: {where}{exc}", file=sys.stderr)
         return 2
     text = fit.to_toml()
     if args.out:

@@ -190,10 +190,14 @@ def read_csv(path: str | Path, dims: tuple[str, ...], g: float = G0) -> list[np.
     """
     path = str(path)
     try:
-        with open(path, newline="") as fh:
+        with open(path, newline="", encoding="utf-8") as fh:
             rows = [r for r in csv.reader(fh) if r and any(c.strip() for c in r)]
     except OSError as exc:
         raise ValueError(f"{path}: cannot read the file ({exc.strerror})") from None
+    except UnicodeDecodeError as exc:
+        raise ValueError(
+            f"{path}: not UTF-8 text (byte {exc.object[exc.start]:#04x} at offset {exc.start})"
+        ) from None
     if not rows:
         raise ValueError(f"{path}: the file is empty; expected a header row and samples")
     columns = _find_columns(rows[0], dims, path, g)

@@ -271,6 +271,21 @@ CLI_CASES = {
     ),
 }
 
+# Every verb that reads a file: a missing one and one that is not UTF-8, named.
+for _verb in ("simulate", "solve", "pareto", "report", "robust", "bound", "fit-pulse",
+              "design-chart"):  # fmt: skip
+    CLI_CASES[f"{_verb} a missing file"] = (f"{_verb} {{tmp}}/none.toml", ["none.toml", "read"])
+    CLI_CASES[f"{_verb} a non-UTF-8 file"] = (f"{_verb} {{tmp}}/latin1.toml", ["latin1", "UTF-8"])
+CLI_CASES.update({
+    "simulate a sizing problem": (f"simulate {SIZING_P}", ["a sizing problem", "seatopt solve"]),
+    "solve a plain problem": (f"solve {PLAIN_P}", ["not a sizing problem", "seatopt simulate"]),
+    "pareto --range in kg": (f"pareto {SIZING_P} --range '1 kg' '2 kg'", ["--range[0]", "length"]),
+    "fit-pulse --cfc 7": ("fit-pulse {tmp}/r.csv --cfc 7", ["--cfc", "7", "60, 180, 600, 1000"]),
+    "robust --seed x": (f"robust {SIZING_P} --seed x", ["--seed", "'x'"]),
+    "charts --out is a file": ("charts --out {tmp}/afile", ["--out", "is a file"]),
+    "--dask local:0": (f"robust {SIZING_P} --dask local:0", ["--dask local:0", "1 to"]),
+})  # fmt: skip
+
 PLAIN = """
 [occupant]
 mass = "{mass}"
