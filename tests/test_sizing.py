@@ -119,3 +119,37 @@ def test_toward_stops_at_the_last_design_that_holds():
     beyond = got.s + 2.0 ** (1 - REPAIR_STEPS) * (outside - inside)
     assert exact_row(sizing, free, beyond).violation > FEASIBLE
     assert toward(sizing, free, outside, inside) is None
+
+
+def test_a_vertex_optimum_with_slack_is_proved_without_the_nlp():
+    """Least mass = 2 kg + 0.3 kg/kN·F_d (no absorber term), strength in [8, 40] g, natural
+    frequency free: on 14 CFR 25.562 test 2 (16 g, ΔV 44 ft/s) an 8 g seat of 12 Hz strokes
+    well inside 1 ft, so the optimum is the least strength, mass 2 + 3e-4·8 g·m exactly,
+    with d(mass)/d(strength bound) = 3e-4 kg/N (the closed form's slope); the frequency
+    does not move the mass and is not listed.  The vertex certificate says so without an
+    NLP.  With the stroke limit cut to just above that seat's stroke a limit binds and the
+    certificate declines."""
+    from dataclasses import replace
+
+    from seatopt import pulses
+    from seatopt.sizing import Axis, LoadCase, MassModel, Sizing, Var, solve
+    from seatopt.sizing.corner import corner_optimum
+    from seatopt.sizing.exact import exact_row
+
+    f_lo = 8 * G * M
+    params = {"strength": Var(f_lo, 40 * G * M), "natural_frequency": Var(10.0, 14.0)}
+    axis = Axis("longitudinal", "elastic-plastic", params, stroke_limit=2.0)
+    sizing = Sizing(
+        axes=(axis,), load_cases=(LoadCase("c", "longitudinal", pulses.cfr_562(25, 2)),),
+        mass=M, objective="mass", mass_model=MassModel(base=2.0, per_strength=3e-4),
+    )  # fmt: skip
+    result = solve(sizing)
+    assert result.status == "optimal" and result.verified and result.nlp is None
+    assert result.objective["value"] == pytest.approx(2.0 + 3e-4 * f_lo, rel=1e-12)
+    (bound,) = result.active
+    assert bound["constraint"] == "bound: strength at its min"
+    assert bound["d_objective_d_limit"] == pytest.approx(3e-4, rel=1e-6)
+    free = _free_variables(sizing)
+    row = exact_row(sizing, free, np.array([0.0, 0.5]))
+    tight = replace(sizing, axes=(replace(axis, stroke_limit=row.exact[0].stroke * 1.0005),))
+    assert corner_optimum(tight, free, exact_row(tight, free, row.s)) is None

@@ -101,8 +101,9 @@ def result(
 ) -> SizingResult:
     """The answer from the best candidate, certified against the screen (``rows``).
 
-    ``optimal``: verified by the exact simulator and no screened design, itself exact at
-    its worst start, better by more than :data:`MARGIN`; ``local``: verified, but such a
+    ``optimal``: verified by the exact simulator, a local solve's answer or a vertex
+    optimum (:mod:`.corner`), and no screened design, itself exact at its worst start,
+    better by more than :data:`MARGIN`; ``local``: verified, but such a
     design exists (``better`` names it), or the answer is itself a screened design, not
     a local solve's; ``infeasible``: no design meets the limits and IPOPT or the physical
     limit (:func:`diagnosis`) says none can; ``unverified`` otherwise.
@@ -110,7 +111,8 @@ def result(
     exact, values = cand["exact"], cand["values"]
     status = "optimal" if cand["verified"] else "unverified"
     beaten = _beaten(problem, free, cand, rows) if cand["verified"] else None
-    if cand["verified"] and (beaten is not None or cand["nlp"] is None):
+    local_answer = cand["nlp"] is not None or cand.get("kkt", False)
+    if cand["verified"] and (beaten is not None or not local_answer):
         status = "local"
     if cand["violation"] > FEASIBLE:
         why = why or diagnosis(problem, exact)
@@ -159,7 +161,7 @@ def result(
             "max_stroke_m": cand["nlp_stroke"],
             "iterations": cand["stats"]["iter_count"],
         },
-        active=[] if cand["nlp"] is None else _active(problem, free, cand),
+        active=cand.get("active") or ([] if cand["nlp"] is None else _active(problem, free, cand)),
         violation=cand["violation"],
         diagnosis=why,
         better=None if beaten is None else _named(problem, free, beaten),

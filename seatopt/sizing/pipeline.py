@@ -28,6 +28,7 @@ import numpy as np
 
 from .basins import basins
 from .certify import INFEASIBLE, MARGIN, diagnosis, failed, relative_gain, result, unsolved
+from .corner import corner_optimum
 from .descent import descend, repair, toward
 from .exact import FEASIBLE, exact_row
 from .local import better, from_start
@@ -105,6 +106,10 @@ def solve(
         if why["no_seat_can"]:
             cand = unsolved(problem, free, seeds[0], "no seat can meet the tolerance")
             return result(problem, free, cand, rows, t_start, 0, why)
+    vertex = corner_optimum(problem, free, seeds[0]) if seeds[0].violation <= FEASIBLE else None
+    if vertex is not None:
+        say("vertex: every limit has slack and the objective rises into the box: optimal")
+        return result(problem, free, _vertex_candidate(problem, free, vertex), rows, t_start, 0)
     best = _local_solves(problem, free, seeds, max_rounds, verbose, say, time_budget)
     exact = _best_exact(problem, free, rows)
     if best is not None and not best["verified"]:
@@ -161,6 +166,17 @@ def _worth(seed, best: dict | None, gain: float) -> bool:
     if seed.violation > FEASIBLE:
         return False
     return seed.objective * (1.0 - gain) < best["objective"]
+
+
+def _vertex_candidate(problem: Sizing, free, vertex: dict) -> dict:
+    """The candidate of a vertex optimum (:mod:`.corner`): exact, verified, with the
+    binding bounds priced by exact differences."""
+    why = (
+        "a vertex of the box: every limit has slack and the objective rises into the box "
+        "along each bound it sits on (exact differences)"
+    )
+    cand = unsolved(problem, free, vertex["row"], why)
+    return {**cand, "verified": True, "kkt": True, "active": vertex["active"], "message": why}
 
 
 NEAR = 5e-3
