@@ -57,6 +57,8 @@ def relative_gain(reference: float | None, value: float) -> float | None:
     broken seat's objective is infinite)."""
     if reference is None or not (math.isfinite(reference) and math.isfinite(value)):
         return None
+    if reference == 0.0:
+        return 0.0 if value == 0.0 else None
     return (reference - value) / abs(reference)
 
 
