@@ -5,9 +5,12 @@
 2. **Descent** (:mod:`.descent`): a short exact compass search from the best screened
    designs, so that they rank by the basin they lie in, not by where the sample fell.
 3. **Basins** (:mod:`.basins`): the best descended designs that lie apart from each other.
-4. **Local solves** (:mod:`.local`): from each basin's design, the NLP (CasADi, IPOPT) with
-   the worst-timing exchange, exact verification at the true worst start and back-off.
-5. **Certify** (:mod:`.certify`): ``optimal`` only for a verified answer that no screened
+4. **Vertex** (:mod:`.corner`): the best descended design proved optimal by exact
+   differences where every limit has slack and it sits on bounds the objective rises from.
+5. **Local solves** (:mod:`.local`): from each basin's design, the NLP (CasADi, IPOPT) with
+   the worst-timing exchange, exact verification at the true worst start and back-off; a
+   converged optimum a sliver over a limit is repaired toward the best descended design.
+6. **Certify** (:mod:`.certify`): ``optimal`` only for a verified answer that no screened
    feasible design beats by more than 0.1 %; ``local`` where one does (it is named), or
    where the NLP's answers failed the exact check and the answer is the best screened
    design that passes it; ``infeasible`` where no seat meets the limits; ``unverified``
