@@ -153,3 +153,21 @@ def test_a_vertex_optimum_with_slack_is_proved_without_the_nlp():
     row = exact_row(sizing, free, np.array([0.0, 0.5]))
     tight = replace(sizing, axes=(replace(axis, stroke_limit=row.exact[0].stroke * 1.0005),))
     assert corner_optimum(tight, free, exact_row(tight, free, row.s)) is None
+
+
+def test_along_finds_the_first_design_that_holds_on_a_ray():
+    """descent.along from a seat that overruns its stroke (transport 80 ft/s, strength at
+    10 % of its range): stronger seats stroke less, so on the ray of rising strength the
+    designs that hold are the far part, and the answer holds while a point 2/4096 of its
+    step back does not; on the ray of falling strength none holds."""
+    from seatopt.sizing.descent import REPAIR_STEPS, along
+    from seatopt.sizing.exact import FEASIBLE, exact_row
+
+    sizing = build_sizing(load_sizing("problems/min-peak-transport-80.toml"))
+    free = _free_variables(sizing)
+    s = np.array([0.1, 0.5])
+    got = along(sizing, free, s, np.array([1.0, 0.0]), reach=0.5)
+    assert got is not None and got.violation <= FEASIBLE and got.s[1] == 0.5
+    back = got.s - 2.0 ** (1 - REPAIR_STEPS) * (got.s - s)
+    assert exact_row(sizing, free, back).violation > FEASIBLE
+    assert along(sizing, free, s, np.array([-1.0, 0.0]), reach=0.05) is None

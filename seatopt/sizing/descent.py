@@ -24,7 +24,7 @@ from .exact import FEASIBLE, Row, exact_row
 from .model import Free, Sizing
 from .screen import evaluate
 
-__all__ = ["descend", "repair", "toward", "COUNT", "ROUNDS"]
+__all__ = ["along", "descend", "repair", "toward", "COUNT", "ROUNDS"]
 
 COUNT = 12  # screened designs descended
 ROUNDS = 24  # compass rounds: moves and halvings of a step of 1/8 of the box, to 1/2^15
@@ -82,6 +82,25 @@ def repair(problem: Sizing, free: list[Free], candidate: Row, rows: list[Row]) -
         if inside is not None:
             return inside
     return None
+
+
+def along(problem: Sizing, free: list[Free], s: np.ndarray, d: np.ndarray, reach: float = 0.1):
+    """The design nearest to ``s`` on the ray s + t·d (t ≤ ``reach``, clipped to the box)
+    that holds at its true worst start: steps doubling from reach/1024 until one holds,
+    then bisection between it and the last that did not; None if none within reach."""
+    lo, t = 0.0, reach / 1024
+    while t <= reach * (1 + 1e-12):
+        trial = np.clip(s + t * d, 0.0, 1.0)
+        if np.allclose(trial, s):
+            return None  # on the box's edge in this direction
+        if _holds(exact_row(problem, free, trial)):
+            return toward(problem, free, trial, np.clip(s + lo * d, 0.0, 1.0))
+        lo, t = t, 2 * t
+    return None
+
+
+def _holds(row) -> bool:
+    return row is not None and row.violation <= FEASIBLE
 
 
 def toward(problem: Sizing, free: list[Free], inside: np.ndarray, target: np.ndarray):

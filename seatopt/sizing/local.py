@@ -59,7 +59,7 @@ def from_start(
         # the start's own run unloads before its largest stroke, which the memoryless law
         # of one window cannot follow: cut there from the first round
         cut, scens = True, scenarios(problem, exact0, cut=True)
-    best = None
+    best = near = None
     method = problem.method
     fallback = True
     nlp = w = None
@@ -95,6 +95,8 @@ def from_start(
             )
         if best is None or better(cand, best):
             best = cand
+        if near_optimum(cand) and (near is None or cand["objective"] < near["objective"]):
+            near = cand
         short = _horizon_short(scens, exact)
         if cand["verified"] and not short:
             break  # the exact figures at the true worst starts hold and agree with the NLP's
@@ -123,7 +125,22 @@ def from_start(
         s0, nlp, w = s, None, None
     for _ in range(2 if problem.polish and best is not None and best["verified"] else 0):
         best = _polished(problem, free, best, verbose)
+    if best is not None and near is not None and near is not best:
+        best = {**best, "near": near}  # a round's optimum in another basin, a sliver over
     return best
+
+
+NEAR = 5e-3
+"""The largest excess over a limit (a fraction of it) of a converged NLP optimum's exact run
+that counts as the smooth model's error near a kink (the 0.5 % by which NLP and exact
+peaks may differ in a verified answer), not a wrong basin: such an optimum can be
+repaired (see :func:`seatopt.sizing.pipeline.solve`)."""
+
+
+def near_optimum(cand: dict) -> bool:
+    """Whether a round's answer is a converged optimum a sliver over a limit."""
+    converged = cand["stats"]["return_status"] in CONVERGED
+    return converged and not cand["verified"] and FEASIBLE < cand["violation"] <= NEAR
 
 
 def candidate(problem: Sizing, free: list[Free], nlp, w, stats: dict) -> dict:

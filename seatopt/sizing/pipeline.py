@@ -22,6 +22,7 @@ parameter, so the sub-problems' optima are the optimum).
 
 from __future__ import annotations
 
+import math
 import sys
 import time
 from collections.abc import Callable
@@ -32,11 +33,10 @@ import numpy as np
 from .basins import basins
 from .certify import INFEASIBLE, MARGIN, diagnosis, failed, relative_gain, result, unsolved
 from .corner import corner_optimum
-from .descent import descend, repair, toward
+from .descent import along, descend, repair, toward
 from .exact import FEASIBLE, exact_row
-from .local import better, from_start
+from .local import better, from_start, near_optimum
 from .model import Sizing, SizingResult, design_values, free_variables, scaled
-from .nlp import CONVERGED
 from .screen import screen
 
 __all__ = ["solve"]
@@ -117,6 +117,8 @@ def solve(
     exact = _best_exact(problem, free, rows)
     if best is not None and not best["verified"]:
         best = _repaired(problem, free, best, exact, rows) or best
+    elif best is not None and best.get("near") is not None:
+        best = _better_repair(problem, free, best, exact, rows)
     if exact is not None and (
         best is None or not best["verified"] or exact.objective < best["objective"] * (1 - MARGIN)
     ):
@@ -182,35 +184,54 @@ def _vertex_candidate(problem: Sizing, free, vertex: dict) -> dict:
     return {**cand, "verified": True, "kkt": True, "active": vertex["active"], "message": why}
 
 
-NEAR = 5e-3
-"""The largest excess over a limit (a fraction of it) of a converged NLP optimum's exact run
-that :func:`_repaired` moves back: the smooth model's error near a kink (the 0.5 % by which
-NLP and exact peaks may differ in a verified answer), not a wrong basin."""
-
 REPAIR_GAP = MARGIN
 """How far above the NLP optimum's exact objective (relative) its repaired design may lie
 and still be the local solve's answer: the tolerance of the claim ``optimal`` (the same
 0.1 % by which a screened design must beat an answer to unseat it)."""
 
 
-def _repaired(problem: Sizing, free, cand: dict, exact, rows) -> dict | None:
-    """A converged NLP optimum whose exact run exceeds a limit by at most :data:`NEAR`,
-    moved back to the nearest design that holds at its true worst start: on the segment
-    to ``exact`` (the best descended design, which holds) or else to a screened design
-    with room (:func:`seatopt.sizing.descent.repair`).  None if there is none within
-    :data:`REPAIR_GAP` of the optimum's objective."""
-    converged = cand["nlp"] is not None and cand["stats"]["return_status"] in CONVERGED
-    if not (converged and FEASIBLE < cand["violation"] <= NEAR):
+def _better_repair(problem: Sizing, free, best: dict, exact, rows) -> dict:
+    """``best`` (verified), or the repair of another round's optimum (``best["near"]``, in
+    another basin and a sliver over a limit) where that beats it by more than
+    :data:`MARGIN`: within :data:`REPAIR_GAP` of its optimum it is the local solve's
+    answer; further, an exact design that shows the verified answer is not optimal, and
+    the answer is ``local``."""
+    near = best["near"]
+    fixed = _repaired(problem, free, near, exact, rows, gap=math.inf)
+    if fixed is None or not fixed["objective"] < best["objective"] * (1 - MARGIN):
+        return best
+    if fixed["repair_gap"] <= REPAIR_GAP:
+        return fixed
+    said = (
+        f"a repaired NLP optimum of another round, {fixed['repair_gap']:.1e} above that "
+        f"optimum, beats the verified answer ({best['objective']:.6g}) by "
+        f"{relative_gain(best['objective'], fixed['objective']):.1e}"
+    )
+    return {**fixed, "nlp": None, "message": said}
+
+
+def _repaired(problem: Sizing, free, cand: dict, exact, rows, gap: float = REPAIR_GAP):
+    """A converged NLP optimum whose exact run exceeds a limit by at most
+    :data:`seatopt.sizing.local.NEAR`, moved back to the nearest design that holds at its
+    true worst start: on the segment to ``exact`` (the best descended design, which
+    holds) or else to a screened design with room (:func:`seatopt.sizing.descent.repair`).
+    None if there is none within ``gap`` of the optimum's objective (relative; the
+    repaired candidate records it as ``repair_gap``)."""
+    if cand["nlp"] is None or not near_optimum(cand):
         return None
     s = np.asarray(cand["s"], dtype=float)
-    fixed = None if exact is None else toward(problem, free, np.asarray(exact.s), s)
-    if fixed is None:
+    found = [] if exact is None else [toward(problem, free, np.asarray(exact.s), s)]
+    for d in np.vstack([np.eye(len(s)), -np.eye(len(s))]):
+        found.append(along(problem, free, s, d))  # one parameter moved: often the cheapest
+    found = [r for r in found if r is not None and r.violation <= FEASIBLE]
+    if not found:
         start = exact_row(problem, free, s)
-        fixed = None if start is None else repair(problem, free, start, rows)
+        found = [r for r in [None if start is None else repair(problem, free, start, rows)] if r]
+    fixed = min(found, key=lambda r: r.key, default=None)
     if fixed is None or fixed.violation > FEASIBLE:
         return None
     gain = relative_gain(cand["objective"], fixed.objective)
-    if gain is None or -gain > REPAIR_GAP:
+    if gain is None or -gain > gap:
         return None
     said = (
         f"the NLP optimum exceeds a limit by {100 * cand['violation']:.2g} % in the exact run; "
@@ -221,6 +242,7 @@ def _repaired(problem: Sizing, free, cand: dict, exact, rows) -> dict | None:
         **cand,
         **dict(s=fixed.s, values=values, exact=fixed.exact, objective=fixed.objective),
         **dict(violation=fixed.violation, verified=True, message=said),
+        "repair_gap": max(-gain, 0.0),
     }
 
 
