@@ -99,7 +99,13 @@ def from_start(
             near = cand
         short = _horizon_short(scens, exact)
         if cand["verified"] and not short:
-            break  # the exact figures at the true worst starts hold and agree with the NLP's
+            if not trust_edge(cand["s"], s0):
+                break  # the exact figures at the true worst starts hold and agree with the NLP's
+            # verified, but stopped on the trust region's edge inside the box: the optimum
+            # lies beyond it, and the next round starts from there
+            scens = scenarios(problem, exact, extra, cut)
+            s0, nlp, w = s, None, None
+            continue
         if stats["return_status"] not in CONVERGED and not short:
             break  # neither a new timing nor a back-off helps a problem IPOPT cannot solve
         changed = _exchange(problem, scens, exact, extra)
@@ -141,6 +147,16 @@ def near_optimum(cand: dict) -> bool:
     """Whether a round's answer is a converged optimum a sliver over a limit."""
     converged = cand["stats"]["return_status"] in CONVERGED
     return converged and not cand["verified"] and FEASIBLE < cand["violation"] <= NEAR
+
+
+def trust_edge(s: np.ndarray, s0: np.ndarray) -> bool:
+    """Whether design ``s`` lies on the edge of the trust region about ``s0`` (half-width
+    :data:`TRUST`) where that edge is inside the box, not on its bounds."""
+    lo, hi = np.asarray(s0) - TRUST, np.asarray(s0) + TRUST
+    s = np.asarray(s)
+    at_lo = (lo > 0.0) & (s <= lo + 1e-7)
+    at_hi = (hi < 1.0) & (s >= hi - 1e-7)
+    return bool(np.any(at_lo | at_hi))
 
 
 def candidate(problem: Sizing, free: list[Free], nlp, w, stats: dict) -> dict:

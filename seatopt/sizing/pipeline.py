@@ -137,40 +137,26 @@ def solve(
 
 
 def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dict | None:
-    """The best candidate of the local solves from ``seeds`` within the time budget."""
+    """The best candidate of the local solves from ``seeds`` (every distinct basin, the
+    best first) within the time budget.  No basin is skipped for its start's objective: a
+    local solve can gain far more in one basin than in another (on cargo 130 ft/s the
+    second basin's start is worse and its optimum 0.18 % better)."""
     deadline = time.perf_counter() + budget
-    best, gain, verdict = None, 0.0, False
+    best, verdict = None, False
     for k, seed in enumerate(seeds):
         if time.perf_counter() > deadline:
             say(f"time budget of {budget:g} s spent: basins {k + 1} to {len(seeds)} not solved")
             break
-        if not _worth(seed, best, gain):
-            say(f"basin {k + 1} of {len(seeds)} skipped: its start is worse than the answer by "
-                "more than a local solve has gained")  # fmt: skip
-            continue
         cand = from_start(problem, free, seed.s, seed.exact, max_rounds, verbose, deadline)
         if cand is None:
             continue
         say(f"local solve {k + 1} of {len(seeds)}: {_cand_text(problem, cand)}")
-        if cand["verified"] and seed.violation <= FEASIBLE:
-            gain = max(gain, relative_gain(seed.objective, cand["objective"]) or 0.0)
         if best is None or better(cand, best):
             best = cand
         verdict = verdict or cand["stats"]["return_status"] in INFEASIBLE
     if best is not None and verdict and best["violation"] > FEASIBLE:
         best = {**best, "infeasible_detected": True}  # IPOPT's verdict from one start
     return best
-
-
-def _worth(seed, best: dict | None, gain: float) -> bool:
-    """Whether a basin's start deserves a local solve: while no answer has verified, always;
-    then only a feasible start whose objective, improved by the largest relative gain a
-    local solve of this problem has made over its own start, would beat the answer."""
-    if best is None or not best["verified"]:
-        return True
-    if seed.violation > FEASIBLE:
-        return False
-    return seed.objective * (1.0 - gain) < best["objective"]
 
 
 def _vertex_candidate(problem: Sizing, free, vertex: dict) -> dict:
