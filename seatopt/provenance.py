@@ -19,8 +19,11 @@ from . import __version__
 
 __all__ = ["provenance", "run_options", "study", "study_differences"]
 
-# Command-line settings that change where or how fast a run goes, not its answers.
-_NOT_DECIDING = {"func", "verb", "problem", "out", "resume", "workers", "dask", "debug", "json"}
+# Command-line settings that change where, how fast or how drawn a run is, not its answers.
+_NOT_DECIDING = {
+    "func", "verb", "problem", "out", "resume", "workers", "dask", "debug", "json",
+    "format", "no_limit",  # how results are drawn
+}  # fmt: skip
 
 
 def _sha256(path: str | Path) -> str | None:

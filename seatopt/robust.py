@@ -817,7 +817,10 @@ def _cmd_robust(args: argparse.Namespace) -> int:
         executor = executor_from_args(args)
     except RuntimeError as exc:  # no distributed package, or no scheduler at the address
         raise SystemExit(f"seatopt robust: {exc}") from None
-    fp = study(args.problem, run_options(args))
+    # The sample count is not part of the study: samples are keyed by their index (see
+    # _SampleLines), so a longer or shorter study resumes every sample it shares.
+    options = {k: v for k, v in run_options(args).items() if k != "samples"}
+    fp = study(args.problem, options)
     with executor as ex:
         result = robust_study(
             sizing,

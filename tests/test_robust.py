@@ -296,6 +296,9 @@ def test_cli_interrupt_and_resume(tmp_path, monkeypatch, capsys):
     assert main([*argv, "--out", str(tmp_path / "a"), "--resume"]) == 0
     resumed = json.loads(capsys.readouterr().out)
     assert resumed["resumed"] == 4 and resumed["completed"] == 12
+    longer = [a if a != "12" else "15" for a in argv]  # a longer study keeps the 12 done
+    assert main([*longer, "--out", str(tmp_path / "a"), "--resume"]) == 0
+    assert json.loads(capsys.readouterr().out)["resumed"] == 12
     assert main([*argv, "--out", str(tmp_path / "b")]) == 0
     fresh = json.loads(capsys.readouterr().out)
     assert fresh["load_cases"] == resumed["load_cases"]

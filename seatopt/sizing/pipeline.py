@@ -183,6 +183,8 @@ def _better_repair(problem: Sizing, free, best: dict, exact, rows) -> dict:
     answer; further, an exact design that shows the verified answer is not optimal, and
     the answer is ``local``."""
     near = best["near"]
+    if not near["objective"] < best["objective"] * (1 - MARGIN):
+        return best  # moving it onto the limits would not make it better by the margin
     fixed = _repaired(problem, free, near, exact, rows, gap=math.inf)
     if fixed is None or not fixed["objective"] < best["objective"] * (1 - MARGIN):
         return best
@@ -212,9 +214,10 @@ def _repaired(problem: Sizing, free, cand: dict, exact, rows, gap: float = REPAI
     found = [r for r in found if r is not None and r.violation <= FEASIBLE]
     if not found:
         start = exact_row(problem, free, s)
-        found = [r for r in [None if start is None else repair(problem, free, start, rows)] if r]
+        fallback = None if start is None else repair(problem, free, start, rows)
+        found = [] if fallback is None else [fallback]
     fixed = min(found, key=lambda r: r.key, default=None)
-    if fixed is None or fixed.violation > FEASIBLE:
+    if fixed is None:
         return None
     gain = relative_gain(cand["objective"], fixed.objective)
     if gain is None or -gain > gap:
