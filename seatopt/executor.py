@@ -170,6 +170,7 @@ class Progress:
         self.label = label
         self.min_seconds = float(min_seconds)
         self.done = 0
+        self.note = ""  # shown after the count: work beside the points counted
         self._stream = stream
         self._t0 = time.monotonic()
         self._last_draw = -math.inf
@@ -209,7 +210,8 @@ class Progress:
             prefix = "\r" if self._is_tty() else ""
             tail = "\033[K" if self._is_tty() else ""
             self.stream.write(
-                f"{prefix}{self._head()}{self.done}/{self.total} in {_clock(elapsed)}{tail}\n"
+                f"{prefix}{self._head()}{self.done}/{self.total} in {_clock(elapsed)}"
+                f"{'; ' + self.note if self.note else ''}{tail}\n"
             )
             self.stream.flush()
 
@@ -231,7 +233,7 @@ class Progress:
         bar = "#" * filled + "." * (self._WIDTH - filled)
         return (
             f"{self._head()}[{bar}] {self.done}/{self.total} {100 * fraction:5.1f} % "
-            f"{rate:.3g}/s ETA {_clock(eta)}"
+            f"{rate:.3g}/s ETA {_clock(eta)}{'; ' + self.note if self.note else ''}"
         )
 
     def _head(self) -> str:

@@ -707,13 +707,17 @@ def pareto(
     try:
         with Progress(todo, label) as bar:
 
+            counted: set[int | None] = set()
+
             def record(key: str, point: dict, i: int | None) -> None:
                 nonlocal opt
                 if i is None:
                     opt = point
                 if checkpoint is not None:
                     checkpoint.add(key, point)
-                bar.update()
+                if i not in counted:  # a point's first answer; later solves improve it
+                    counted.add(i)
+                    bar.update()
 
             while ex.starting and (done := run.solve_here()) is not None:
                 record(*done)  # the workers are not up yet: this process takes a point
@@ -772,6 +776,7 @@ class _Sweep:
     running: dict[Any, tuple[int | None, int | str | None, str]] = field(default_factory=dict)
     designs: dict[Any, dict | None] = field(default_factory=dict)
     optimum: dict | None = None  # the shipped problem's optimum, once solved
+    further: int = 0  # solves of points already started: companions, checks, repairs
 
     def submit(self, i: int | None, start_from: int | str | None, kind: str = "point", ex=None):
         """Start point ``i`` (None: the unmodified problem) from point ``start_from``, on
@@ -813,7 +818,8 @@ class _Sweep:
         A cold point with several starts takes several times a warm one, and the wave
         behind it would wait: with a worker to spare, the same point is also solved with
         a single start, the wave goes on from whichever finishes first, and the better of
-        the two is kept.
+        the two is kept.  The bar counts the front's points (its total is known from the
+        start); these further solves of points already counted are noted beside it.
         """
         n = len(self.spec.limits)
         while len(self.running) < workers:
@@ -824,14 +830,14 @@ class _Sweep:
                 self.submit(*pick)
                 if self._cold_pair(pick) and len(self.running) < workers:
                     self.submit(pick[0], None, "quick")
-                    bar.total += 1
+                    self._more(bar)
                 continue
             if len(started) < n or not self.warm:
                 return  # checks and repairs wait until every point has been started
             checks = self._checks(busy)
             if checks:
                 self.submit(checks[0], None, "check")
-                bar.total += 1
+                self._more(bar)
                 continue
             if any(i is not None and kind != "repair" for i, _, kind in self.running.values()):
                 return  # a repair starts from a neighbour's final design: checks first
@@ -839,7 +845,13 @@ class _Sweep:
             if not fixes:
                 return
             self.submit(*fixes[0], "repair")
-            bar.total += 1
+            self._more(bar)
+
+    def _more(self, bar) -> None:
+        """Count one more solve of a point already started (a companion, check or
+        repair) on the bar's note."""
+        self.further += 1
+        bar.note = f"+{self.further} further solves (companions, checks, repairs)"
 
     def _checks(self, busy: set[int]) -> list[int]:
         """The points to solve once more from cold: first solved from a neighbour's

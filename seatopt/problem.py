@@ -155,7 +155,8 @@ class PulseSpec(_Strict):
     rise: Time | None = Field(default=None, gt=0)
     dwell: Time = Field(default=0.0, ge=0)
     decay: Time | None = Field(default=None, gt=0)
-    shape: Literal["linear", "cycloidal", "haversine"] = "linear"
+    # Rise shape: Table I's default is the report's cycloidal rise, a trapezoid's linear.
+    shape: Literal["linear", "cycloidal", "haversine"] | None = None
     path: str | None = None
     secondary: tuple[Secondary, ...] = ()
 
@@ -196,7 +197,7 @@ def _load(path: str | Path, model, build):
     try:
         problem = model.model_validate(data)
     except ValidationError as exc:
-        raise ProblemError(describe_errors(path, exc)) from None
+        raise ProblemError(describe_errors(path, exc, data=data)) from None
     try:
         build(problem)
     except (ValueError, TypeError) as exc:
@@ -204,16 +205,45 @@ def _load(path: str | Path, model, build):
     return problem
 
 
-def describe_errors(source, exc: ValidationError, doc: str = "docs/problem-format.md") -> str:
-    """One line per validation error: file, dotted key, rule (unknown keys point to ``doc``)."""
+def describe_errors(
+    source, exc: ValidationError, doc: str = "docs/problem-format.md", data: Any = None
+) -> str:
+    """One line per validation error: file, dotted key, rule and the value as written in
+    ``data`` (the file's content, if given; else as validated), unknown keys pointing to
+    ``doc``.
+
+    A container's own error that only echoes its items' (pydantic reports a tuple with
+    a bad item as too short too) is left out: the item's error says what is wrong."""
+    errors = exc.errors()
+    locs = [tuple(e["loc"]) for e in errors]
     lines = []
-    for err in exc.errors():
-        key = ".".join(str(p) for p in err["loc"]) or "(top level)"
+    for err, loc in zip(errors, locs, strict=True):
+        if err["type"] == "too_short" and any(o[: len(loc)] == loc and o != loc for o in locs):
+            continue
+        key = ".".join(str(p) for p in loc) or "(top level)"
         msg = err["msg"].removeprefix("Value error, ")
         if err["type"] == "extra_forbidden":
             msg = f"unknown key (see {doc})"
+        elif _shown(value := _written(data, loc, err.get("input")), msg):
+            msg = f"{msg} (got {value!r})"
         lines.append(f"{source}: {key}: {msg}")
     return "\n".join(lines)
+
+
+def _written(data: Any, loc: tuple, default: Any) -> Any:
+    """The value at ``loc`` in the file's content, or ``default`` where it is not there."""
+    for part in loc:
+        try:
+            data = data[part]
+        except (KeyError, IndexError, TypeError):
+            return default
+    return data
+
+
+def _shown(value: Any, msg: str) -> bool:
+    """Whether to quote a scalar input after a message that does not quote it already."""
+    scalar = isinstance(value, str | int | float) and not isinstance(value, bool)
+    return scalar and repr(value) not in msg
 
 
 def _force(value: tuple[str, float] | None, mass: float, key: str) -> float:
@@ -287,7 +317,13 @@ def pulse_from_spec(
 ) -> pulses.Pulse:
     """The pulse a ``[pulse]`` table describes (CSV paths relative to ``source``'s folder),
     refused if outside physical sense (:func:`seatopt.plausible.check_pulse`)."""
-    pulse = _pulse(p, source, g)
+    try:
+        pulse = _pulse(p, source, g)
+    except ValueError as exc:  # name the table the pulse came from
+        text = str(exc)
+        if text.startswith("pulse."):
+            raise ValueError(where + text.removeprefix("pulse")) from None
+        raise ValueError(f"{where}: {text}") from None
     check_pulse(pulse, where)
     return pulse
 
@@ -304,7 +340,7 @@ def _pulse(p: PulseSpec, source: str, g: float) -> pulses.Pulse:
             delta_v=column,
             direction=p.direction,
             secondary_start=p.secondary_start,
-            shape=p.shape,
+            shape=p.shape or pulses.TABLE_I_RISE,
             g=g,
         )
         if p.deceleration == "both":
@@ -330,7 +366,7 @@ def _pulse(p: PulseSpec, source: str, g: float) -> pulses.Pulse:
     if p.kind == "half_sine":
         base: pulses.Pulse = pulses.HalfSine(p.peak, p.duration)
     elif p.kind == "trapezoid":
-        base = pulses.trapezoid(p.peak, p.rise, p.dwell, p.decay, p.shape)
+        base = pulses.trapezoid(p.peak, p.rise, p.dwell, p.decay, p.shape or "linear")
     else:
         base = pulses.triangle(p.peak, p.rise, p.delta_v)
     if not p.secondary:
@@ -477,8 +513,12 @@ def _param(value: Any, key: str, where: str, mass: float):
                 kind, number = force_or_g(v, None)
             except ValueError as exc:
                 raise ValueError(f"{name}: {exc}") from None
-            return number * mass if kind == "acceleration" else number
-        return parse(v, dim, name)
+            number = number * mass if kind == "acceleration" else number
+        else:
+            number = parse(v, dim, name)
+        if not (math.isfinite(number) and number > 0):  # every seat parameter is a size
+            raise ValueError(f"{name}: must be positive and finite (got {v!r})")
+        return number
 
     if isinstance(value, dict):
         unknown = set(value) - {"min", "max", "initial"}
@@ -523,6 +563,21 @@ def _family(spec: FamilySpec, where: str, mass: float, source: str):
     return StrengthFamily(f, forces, source=name)
 
 
+def _check_plateau(params: dict, where: str, mass: float) -> None:
+    """Refuse a plateau that lies above every strength the axis allows: an elastic–plastic
+    seat's plateau is at most its strength (:class:`seatopt.seats.ElasticPlastic`)."""
+    if "plateau" not in params or "strength" not in params:
+        return
+    low = getattr(params["plateau"], "lo", params["plateau"])
+    high = getattr(params["strength"], "hi", params["strength"])
+    if low > high:
+        raise ValueError(
+            f"{where}.plateau: its least value ({low / (mass * G0):.4g} g, {low:.6g} N) lies "
+            f"above the largest strength ({high / (mass * G0):.4g} g, {high:.6g} N): a plateau "
+            "is at most the seat's strength"
+        )
+
+
 def build_sizing(problem: SizingProblem):
     """The :class:`solve.Sizing` a sizing problem file describes."""
     from .sizing import FAMILIES, Axis, LoadCase, MassModel, Sizing
@@ -559,6 +614,7 @@ def build_sizing(problem: SizingProblem):
         for key in required:
             if key not in params:
                 raise ValueError(f"{where}.{key} is required for a {spec.law} seat")
+        _check_plateau(params, where, mass)
         peak = spec.peak_limit
         if peak is None and name in _DEFAULT_PEAK_G:
             peak = _DEFAULT_PEAK_G[name] * G0
@@ -580,6 +636,8 @@ def build_sizing(problem: SizingProblem):
     names = {a.name for a in axes}
     cases = []
     for i, lc in enumerate(problem.load_cases):
+        if lc.name in [c.name for c in cases]:
+            raise ValueError(f"load_cases[{i}].name: {lc.name!r} names two load cases")
         if lc.axis not in names:
             raise ValueError(f"load_cases[{i}].axis: {lc.axis!r} has no [axes.{lc.axis}] table")
         weight = (lc.axis == "vertical") if lc.weight is None else lc.weight

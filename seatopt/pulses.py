@@ -784,13 +784,24 @@ def _table_column(delta_v: Any) -> int:
     raise ValueError(f"Table I: delta_v must be one of {_COLUMNS} ft/s, got {delta_v!r}")
 
 
+TABLE_I_RISE = "cycloidal"
+"""Rise shape of Table I's trapezoidal base pulses by default.  The table gives rise times
+but no shape; the report's design method computes its response ratios (Fig. 11b, and so
+Figs. 14-15 and the worked example) "on the assumption that the rise-time portion of the
+airplane deceleration pulse has the cycloidal shape shown on the figure", so the preset
+rises as the method it serves assumes.  A linear rise reaches the same peak at the same
+time with the same velocity change, but its slope jumps at both ends of the rise where the
+cycloid's is smooth, and a seat's overshoot answers to that; ``shape="linear"`` asks for
+it."""
+
+
 def table_i(
     category: str = "transport",
     delta_v: Any = 80,
     direction: str = "longitudinal",
     deceleration: str = "first",
     secondary_start: float | None = None,
-    shape: str = "linear",
+    shape: str = TABLE_I_RISE,
     g: float = G0,
 ) -> Composite:
     """A design pulse of NACA Report 1332, Table I.
@@ -809,8 +820,9 @@ def table_i(
         Start of the secondary half-sine (s).  Default: centred on the base pulse's peak
         (the middle of its dwell, or of the half-sine), where it adds to the full base
         magnitude; the worst timing for a given seat is found by the optimiser.
-    shape : str
-        Rise shape of trapezoidal base pulses (the table does not say; ``"linear"``).
+    shape : {"cycloidal", "linear", "haversine"}
+        Rise shape of trapezoidal base pulses (:data:`TABLE_I_RISE`, the report's: see
+        there).
     g : float
         m/s² per g (9.80665; the report's 32 ft/s² is ``units.G_REPORT``).
 

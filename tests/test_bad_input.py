@@ -251,7 +251,8 @@ CLI_CASES = {
     "robust --workers 0": (f"robust {SIZING_P} --workers 0", ["--workers", "'0'"]),
     "robust --samples -5": (f"robust {SIZING_P} --samples -5", ["--samples", "'-5'"]),
     "fit-pulse --max-secondaries -1": (
-        "fit-pulse {tmp}/r.csv --max-secondaries -1", ["--max-secondaries", "'-1'", "0 to 8"]
+        "fit-pulse {tmp}/r.csv --max-secondaries -1",
+        ["--max-secondaries", "'-1'", "0 to 8"],
     ),
     "bound --stroke in kg": (f"bound {PLAIN_P} --stroke '12 kg'", ["--stroke", "12 kg", "length"]),
     "bound --stroke bare number": (f"bound {PLAIN_P} --stroke 0.3048", ["--stroke", "dimension"]),
@@ -264,10 +265,12 @@ CLI_CASES = {
     "an occupant in grams": ("simulate {tmp}/light.toml", ["occupant.mass", "0.2 kg", "1000 kg"]),
     "a pulse in m/s² read as g": ("simulate {tmp}/hard.toml", ["pulse", "2e+04 g", "1000 g"]),
     "least mass without a mass model": (
-        "solve {tmp}/massless.toml", ["massless.toml", "objective.mass_model", "0 kg"]
+        "solve {tmp}/massless.toml",
+        ["massless.toml", "objective.mass_model", "0 kg"],
     ),
     "a front of mass without a mass model": (
-        f"pareto {SIZING_P} --y mass --x stroke", ["--x/--y", "mass_model", "0 kg"]
+        f"pareto {SIZING_P} --y mass --x stroke",
+        ["--x/--y", "mass_model", "0 kg"],
     ),
 }
 
@@ -353,3 +356,267 @@ def test_a_fault_of_seatopt_exits_1_asking_for_a_report(capsys, monkeypatch):
     assert "Traceback" not in err
     code, err = _run_cli(["--debug", "pulses"], capsys)
     assert code == 1 and "Traceback" in err
+
+
+# ------------------------------------------------------------------ mistakes in problem files
+# Each case edits one shipped file (replacing ``old`` by ``new`` once) into {tmp}/m.toml and
+# runs the verb on it; the one line on stderr must name the file, the key and the value as
+# written or the rule.  Every case exits 2.
+BOX = 'strength = { min = "8 g", max = "40 g" }'
+FN_BOX = 'natural_frequency = { min = "3 Hz", max = "30 Hz" }'
+STROKE = 'stroke_limit = "1 ft"'
+T80 = 'pulse = { kind = "table_i", category = "transport", delta_v = "80 ft/s" }'
+OBJ = 'minimize = "peak_g"'
+
+
+def _in_t80(extra: str) -> str:
+    return T80.replace(" }", f", {extra} }}")
+
+
+SIZING_EDITS = {
+    "strength in kg": (BOX, BOX.replace('"8 g"', '"8 kg"'), ["strength.min", "'8 kg'", "force"]),
+    "strength min above max": (
+        BOX,
+        'strength = { min = "40 g", max = "8 g" }',
+        ["axes.longitudinal.strength", "below max"],
+    ),
+    "strength negative": (
+        BOX,
+        BOX.replace('"8 g"', '"-8 g"'),
+        ["strength.min", "'-8 g'", "positive"],
+    ),
+    "strength zero fixed": (BOX, 'strength = "0 N"', ["axes.longitudinal.strength", "positive"]),
+    "strength NaN": (BOX, "strength = nan", ["axes.longitudinal.strength", "positive"]),
+    "strength infinite": (
+        BOX,
+        'strength = { min = "8 g", max = inf }',
+        ["strength.max", "finite"],
+    ),
+    "strength a list": (BOX, 'strength = ["8 g", "40 g"]', ["axes.longitudinal.strength"]),
+    "strength step key": (
+        BOX,
+        BOX.replace(" }", ', step = "1 g" }'),
+        ["axes.longitudinal.strength", "'step'"],
+    ),
+    "strength no max": (BOX, 'strength = { min = "8 g" }', ["axes.longitudinal.strength", "max"]),
+    "strength initial in Hz": (
+        BOX,
+        BOX.replace(" }", ', initial = "9 Hz" }'),
+        ["strength.initial", "'9 Hz'"],
+    ),
+    "frequency zero": (
+        FN_BOX,
+        FN_BOX.replace('"3 Hz"', '"0 Hz"'),
+        ["natural_frequency.min", "'0 Hz'"],
+    ),
+    "frequency in metres": (
+        FN_BOX,
+        FN_BOX.replace('"3 Hz"', '"3 m"'),
+        ["natural_frequency.min", "'3 m'"],
+    ),
+    "frequency no unit word": (
+        FN_BOX,
+        FN_BOX.replace('"3 Hz"', '"three"'),
+        ["natural_frequency.min"],
+    ),
+    "stroke negative": (
+        STROKE,
+        'stroke_limit = "-1 ft"',
+        ["stroke_limit", "'-1 ft'", "greater than 0"],
+    ),
+    "stroke in seconds": (STROKE, 'stroke_limit = "1 s"', ["stroke_limit", "'1 s'", "length"]),
+    "stroke a boolean": (STROKE, "stroke_limit = true", ["stroke_limit"]),
+    "stroke key misspelt": (STROKE, 'stroke_limt = "1 ft"', ["stroke_limt", "unknown key"]),
+    "peak limit in kg": (STROKE, STROKE + '\npeak_limit = "20 kg"', ["peak_limit", "'20 kg'"]),
+    "peak limit zero": (STROKE, STROKE + '\npeak_limit = "0 g"', ["peak_limit", "'0 g'"]),
+    "dri limit negative": (STROKE, STROKE + "\ndri_limit = -1", ["dri_limit"]),
+    "damping ratio 1.5": (STROKE, STROKE + "\ndamping_ratio = 1.5", ["damping_ratio", "1.5"]),
+    "slack negative": (STROKE, STROKE + '\nslack = "-1 in"', ["slack", "'-1 in'"]),
+    "plateau above every strength": (
+        STROKE,
+        STROKE + '\nplateau = "60 g"',
+        ["axes.longitudinal.plateau", "60 g", "at most"],
+    ),
+    "break stroke negative": (
+        STROKE,
+        STROKE + '\nbreak_stroke = "-1 in"',
+        ["break_stroke", "'-1 in'", "positive"],
+    ),
+    "crush force on an elastic-plastic seat": (
+        STROKE,
+        STROKE + '\ncrush_force = "10 g"',
+        ["crush_force", "not a parameter"],
+    ),
+    "law unknown": ('law = "elastic-plastic"', 'law = "plastic"', ["law", "'plastic'"]),
+    "law missing": ('law = "elastic-plastic"\n', "", ["axes.longitudinal.law", "required"]),
+    "elastic seat with a strength": (
+        'law = "elastic-plastic"',
+        'law = "elastic"',
+        ["strength", "not a parameter"],
+    ),
+    "duplex seat without a preload": (
+        'law = "elastic-plastic"',
+        'law = "duplex"',
+        ["axes.longitudinal"],
+    ),
+    "axis unknown": ("[axes.longitudinal]", "[axes.forward]", ["axes.forward", "'forward'"]),
+    "load case on an axis not given": (
+        'axis = "longitudinal"',
+        'axis = "vertical"',
+        ["load_cases[0].axis", "'vertical'"],
+    ),
+    "load case without a name": ('name = "transport 80 ft/s"\n', "", ["load_cases.0.name"]),
+    "load case name twice": (
+        "[objective]",
+        f'[[load_cases]]\nname = "transport 80 ft/s"\naxis = "longitudinal"\n{T80}\n[objective]',
+        ["load_cases[1].name", "'transport 80 ft/s'", "two load cases"],
+    ),
+    "load cases misspelt": ("[[load_cases]]", "[[load_case]]", ["load_case", "unknown key"]),
+    "secondary neither worst nor fixed": (
+        'axis = "longitudinal"',
+        'axis = "longitudinal"\nsecondary = "best"',
+        ["secondary", "'best'"],
+    ),
+    "weight a number": ('axis = "longitudinal"', 'axis = "longitudinal"\nweight = 3', ["weight"]),
+    "pulse kind unknown": (T80, T80.replace('"table_i"', '"sine"'), ["pulse.kind", "'sine'"]),
+    "Table I column 90 ft/s": (
+        T80,
+        T80.replace('"80 ft/s"', '"90 ft/s"'),
+        ["load_cases[0].pulse", "90"],
+    ),
+    "Table I delta_v in ft": (
+        T80,
+        T80.replace('"80 ft/s"', '"80 ft"'),
+        ["pulse.delta_v", "'80 ft'"],
+    ),
+    "Table I category": (
+        T80,
+        T80.replace('"transport"', '"fighter"'),
+        ["pulse.category", "'fighter'"],
+    ),
+    "Table I direction": (_in_t80('direction = "up"'), None, ["pulse.direction", "'up'"]),
+    "Table I deceleration": (
+        _in_t80('deceleration = "third"'),
+        None,
+        ["pulse.deceleration", "'third'"],
+    ),
+    "Table I rise shape": (_in_t80('shape = "square"'), None, ["pulse.shape", "'square'"]),
+    "Table I secondary before impact": (
+        _in_t80('secondary_start = "-1 s"'),
+        None,
+        ["load_cases[0].pulse", "start", "-1"],
+    ),
+    "Table I gap negative": (_in_t80('gap = "-1 s"'), None, ["pulse.gap", "'-1 s'"]),
+    "14 CFR part 24": (T80, 'pulse = { kind = "cfr_562", part = 24 }', ["pulse.part", "24"]),
+    "14 CFR test 3": (T80, 'pulse = { kind = "cfr_562", test = 3 }', ["pulse.test", "3"]),
+    "half-sine without a duration": (
+        T80,
+        'pulse = { kind = "half_sine", peak = "20 g" }',
+        ["load_cases[0].pulse.duration"],
+    ),
+    "half-sine of 5000 g": (
+        T80,
+        'pulse = { kind = "half_sine", peak = "5000 g", duration = "0.1 s" }',
+        ["1000 g"],
+    ),
+    "trapezoid rise negative": (
+        T80,
+        'pulse = { kind = "trapezoid", peak = "10 g", rise = "-0.1 s" }',
+        ["pulse.rise", "'-0.1 s'"],
+    ),
+    "CSV record missing": (
+        T80,
+        'pulse = { kind = "csv", path = "none.csv" }',
+        ["none.csv", "read"],
+    ),
+    "CSV record without a path": (T80, 'pulse = { kind = "csv" }', ["load_cases[0].pulse.path"]),
+    "objective unknown": (OBJ, 'minimize = "cost"', ["objective.minimize", "'cost'"]),
+    "least mass without a model": (OBJ, 'minimize = "mass"', ["objective.mass_model", "0 kg"]),
+    "mass model base negative": (
+        OBJ,
+        OBJ + '\n[objective.mass_model]\nbase = "-2 kg"',
+        ["mass_model.base", "'-2 kg'"],
+    ),
+    "specific energy zero": (
+        OBJ,
+        OBJ + '\n[objective.mass_model]\nspecific_energy = "0 kJ/kg"',
+        ["specific_energy"],
+    ),
+    "per strength in kg/m": (
+        OBJ,
+        OBJ + '\n[objective.mass_model]\nper_strength = "0.3 kg/m"',
+        ["per_strength", "'0.3 kg/m'"],
+    ),
+    "intervals 5": (OBJ, OBJ + "\n[options]\nintervals = 5", ["options.intervals", "5"]),
+    "starts 0": (OBJ, OBJ + "\n[options]\nstarts = 0", ["options.starts", "0"]),
+    "method euler": (OBJ, OBJ + '\n[options]\nmethod = "euler"', ["options.method", "'euler'"]),
+    "occupant mass zero": (
+        'mass = "200 lb"',
+        'mass = "0 lb"',
+        ["occupant.mass", "greater than 0"],
+    ),
+    "occupant mass in newtons": (
+        'mass = "200 lb"',
+        'mass = "200 N"',
+        ["occupant.mass", "'200 N'"],
+    ),
+    "occupant of two tonnes": ('mass = "200 lb"', 'mass = "2 t"', ["occupant.mass", "1000 kg"]),
+    "not TOML": ("title =", "title = = =", ["not valid TOML", "line"]),
+    "a key given twice": (STROKE, STROKE + "\n" + STROKE, ["not valid TOML", "line"]),
+    "title a number": (
+        'title = "Least peak g with 1 ft of stroke: Table I transport 80 ft/s"',
+        "title = 5",
+        ["title", "valid string", "5"],
+    ),
+}
+
+PLAIN_EDITS = {
+    "seat strength in Hz": (
+        'strength = "28 g"',
+        'strength = "28 Hz"',
+        ["seat.strength", "'28 Hz'"],
+    ),
+    "seat without a law": ('law = "elastic-plastic"\n', "", ["seat.law", "required"]),
+    "seat frequency and stiffness both": (
+        'natural_frequency = "11.5 Hz"',
+        'natural_frequency = "11.5 Hz"\nstiffness = "1e6 N/m"',
+        ["exactly one of stiffness, natural_frequency"],
+    ),
+    "seat plateau above strength": ('plateau = "28 g"', 'plateau = "40 g"', ["plateau"]),
+    "seat break stroke zero": ('break_stroke = "1 ft"', 'break_stroke = "0 ft"', ["break_stroke"]),
+    "seat a range in a plain problem": (
+        'strength = "28 g"',
+        'strength = { min = "8 g", max = "40 g" }',
+        ["seat.strength"],
+    ),
+    "pulse missing": ("[pulse]", "[pulses]", ["pulses", "unknown key"]),
+    "pulse column 100": ('delta_v = "80 ft/s"', 'delta_v = "100 ft/s"', ["pulse", "100"]),
+    "occupant in grams": ('mass = "200 lb"', 'mass = "200 g"', ["occupant.mass", "1000 kg"]),
+    "t_end negative": ("[occupant]", 't_end = "-1 s"\n[occupant]', ["t_end", "'-1 s'"]),
+}
+
+
+def _edits():
+    for verb, path, table in (
+        ("solve", SIZING_P, SIZING_EDITS),
+        ("simulate", PLAIN_P, PLAIN_EDITS),
+    ):
+        for name, (old, new, fragments) in table.items():
+            yield pytest.param(verb, path, old, new, fragments, id=f"{verb}: {name}")
+
+
+@pytest.mark.parametrize(("verb", "path", "old", "new", "fragments"), list(_edits()))
+def test_a_mistake_in_a_problem_file_exits_2_naming_file_and_key(
+    tmp_path, capsys, verb, path, old, new, fragments
+):
+    text = open(path, encoding="utf-8").read()
+    if new is None:  # an extra key inside the Table I pulse's inline table
+        old, new = T80, old
+    assert old in text, f"the edit's anchor is not in {path}: {old!r}"
+    (tmp_path / "m.toml").write_text(text.replace(old, new, 1), encoding="utf-8")
+    code, err = _run_cli([verb, str(tmp_path / "m.toml"), "--out", str(tmp_path / "o")], capsys)
+    assert code == 2, err
+    assert "Traceback" not in err
+    last = err.strip().splitlines()[-1]
+    for fragment in ["m.toml", *fragments]:
+        assert fragment in last, last

@@ -162,8 +162,8 @@ def test_cli(capsys):
 def test_cli_on_a_sizing_problem_bounds_every_load_case_at_its_axis_limits(capsys):
     """A sizing problem: each load case against its own axis's limits.  The three-axis
     problem's vertical case is bounded at its 8 in stroke and 20 g tolerance (the ideal
-    seat meets both there: a verified design exists, 8.05549 kg pinned in test_shipped),
-    and the shipped transport 80 ft/s optimum, 15.3722 g with 1 ft, lies above its bound."""
+    seat meets both there: a verified design exists, 8.53550 kg pinned in test_shipped),
+    and the shipped transport 80 ft/s optimum, 16.2346 g with 1 ft, lies above its bound."""
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers()
     bounds.register(sub)
@@ -177,7 +177,7 @@ def test_cli_on_a_sizing_problem_bounds_every_load_case_at_its_axis_limits(capsy
     assert args.func(args) == 0
     out = json.loads(capsys.readouterr().out)
     assert out["peak_bound"]["stroke_m"] == pytest.approx(0.3048)
-    assert out["peak_bound"]["peak_g"] < 15.3722
+    assert out["peak_bound"]["peak_g"] < 16.2346
 
 
 # --------------------------------------------------------------------------- any seat

@@ -521,7 +521,7 @@ class _Stub:
     """An executor and progress bar that only record what is submitted."""
 
     def __init__(self):
-        self.submitted, self.total = [], 0
+        self.submitted, self.total, self.note = [], 0, ""
 
     def submit(self, fn, *args):
         self.submitted.append(args)
@@ -561,7 +561,8 @@ def test_checks_skip_points_solved_cold_and_repairs_wait_for_first_solves():
     run.running[running] = (4, 3, "point")
     assert run._checks({4}) == [2]
     run.fill(2, stub)  # one worker free: the check of point 2, then nothing
-    assert [a[1] for a in stub.submitted] == [3] and stub.total == 1
+    assert [a[1] for a in stub.submitted] == [3] and stub.total == 0  # points only
+    assert stub.note.startswith("+1 further solve")
     assert list(run.running.values())[-1] == (2, None, "check")
     points[2]["check"] = {"from": None, "objective": 15.6, "kept": False}
     run.running = {running: (4, 3, "point")}

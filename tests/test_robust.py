@@ -36,9 +36,9 @@ from seatopt.robust import (
 from seatopt.simulate import simulate
 
 PROBLEM = "problems/min-peak-transport-80.toml"
-# A design of PROBLEM (elastic-plastic, plateau = strength): 13.68 kN (15.4 g for 200 lb),
-# 29.3 Hz; its nominal stroke is within 1 mm of the 1 ft limit (the optimum's neighbourhood).
-DESIGN = {"longitudinal": {"strength": 13679.76, "natural_frequency": 29.3109}}
+# A design of PROBLEM (elastic-plastic, plateau = strength): 14.44 kN (16.2 g for 200 lb),
+# 30.0 Hz; its nominal stroke is within 1 mm of the 1 ft limit (the optimum's neighbourhood).
+DESIGN = {"longitudinal": {"strength": 14443.1, "natural_frequency": 29.9582}}
 MASS_ONLY = {
     "peak": 1.0,
     "duration": 1.0,

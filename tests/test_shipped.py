@@ -54,26 +54,27 @@ class Pinned:
 # the non-force parameter, the least feasible force at each (16-level scan, bisection to
 # 1e-5 of the force range), Brent searches around the three best grid minima.
 PINNED: dict[str, Pinned] = {
-    # Table I, least peak with 1 ft (elastic-plastic, strength x f_n box); 750-1600 runs each.
+    # Table I (the preset's cycloidal rise), least peak with 1 ft (elastic-plastic, strength x
+    # f_n box); 750-1700 runs each.
     "min-peak-transport-50.toml": Pinned(8.749268),  # at 19.48 Hz, 7784 N
-    "min-peak-transport-80.toml": Pinned(15.372070),  # at 29.28 Hz
-    "min-peak-transport-130.toml": Pinned(22.853760),  # at 19.25 Hz
-    "min-peak-transport-180.toml": Pinned(23.000977),  # at 29.53 Hz
+    "min-peak-transport-80.toml": Pinned(16.234619),  # at 29.96 Hz
+    "min-peak-transport-130.toml": Pinned(23.004395),  # at 22.59 Hz
+    "min-peak-transport-180.toml": Pinned(23.080322),  # at 25.48 Hz
     "min-peak-cargo-50.toml": Pinned(5.411758),  # at 26.47 Hz
-    "min-peak-cargo-80.toml": Pinned(8.328903),  # at 24.24 Hz
-    "min-peak-cargo-130.toml": Pinned(11.031815),  # at 22.17 Hz
-    "min-peak-cargo-180.toml": Pinned(11.152023),  # at 21.82 Hz
+    "min-peak-cargo-80.toml": Pinned(8.447327),  # at 25.94 Hz
+    "min-peak-cargo-130.toml": Pinned(11.097870),  # at 18.88 Hz
+    "min-peak-cargo-180.toml": Pinned(11.154205),  # at 19.68 Hz
     "min-peak-cfr25-562-test2.toml": Pinned(7.766663),  # at 22.89 Hz, 170 lb dummy
     # Duplex: 25 x 25 grid of preload x soft frequency and three 9 x 9 zooms (743 runs).
     "min-peak-duplex-transport-50.toml": Pinned(12.165843),  # preload 8.65 g, soft 2 Hz
     # Worst secondary timing: the full search (28 f_n x 17 timings, 24368 runs) and the
     # test's cheaper one (10 f_n x 9 timings, 10882 runs) agree: 30 Hz (the bound), 16401 N.
     "min-peak-worked-example.toml": Pinned(18.435547, {"points": 10, "timings": 9}),
-    "min-mass-vertical-crushable.toml": Pinned(3.754110),  # 8 in stroke (bound), 15935 N
+    "min-mass-vertical-crushable.toml": Pinned(3.812659),  # 8 in stroke (bound), 16467 N
     # Axis by axis (exact: the axes share nothing), the base once; the longitudinal case's
     # second deceleration scanned in 0.05 g steps above the first's bound.  The seats
     # without a break stroke carry their absorbers' capacity up to the stroke limit.
-    "min-mass-three-axis.toml": Pinned(8.055493, {"fine_step": 0.05 * G * M}),
+    "min-mass-three-axis.toml": Pinned(8.535496, {"fine_step": 0.05 * G * M}),
 }
 
 # Solver failures still open at the hand-over (xfail strict: each must start passing, and

@@ -65,23 +65,22 @@ def test_worked_example_pulse_against_brute_force_grid():
     simulator (tests/bruteforce.py: the least feasible strength on a 28-point f_n grid,
     refined), and, being verified, not below the refined optimum by more than its
     resolution (1e-4)."""
-    pulse = pulses.table_i("transport", 80)
+    result, best = _one_foot_seat_against_brute_force(pulses.table_i("transport", 80))
+    assert result.status == "optimal"
+    assert best.value * (1 - 1e-4) <= result.objective["value"] <= best.grid_value * 1.01
+
+
+def _one_foot_seat_against_brute_force(pulse):
+    """The solver's and the brute force's least peak of an elastic–plastic seat
+    (plateau = strength, 8–40 g × 3–30 Hz) with 1 ft of stroke in ``pulse``."""
     axis = Axis(
         "longitudinal",
         "elastic-plastic",
         {"strength": Var(8 * G * M, 40 * G * M), "natural_frequency": Var(3.0, 30.0)},
         stroke_limit=0.3048,
     )
-    problem = Sizing(
-        axes=(axis,),
-        load_cases=(LoadCase("t80", "longitudinal", pulse),),
-        mass=M,
-        objective="peak_g",
-    )
-    result = solve(problem)
-    best = brute_force(problem)
-    assert result.status == "optimal"
-    assert best.value * (1 - 1e-4) <= result.objective["value"] <= best.grid_value * 1.01
+    problem = Sizing(axes=(axis,), load_cases=(LoadCase("c", "longitudinal", pulse),), mass=M)
+    return solve(problem), brute_force(problem)
 
 
 @pytest.mark.slow
@@ -107,17 +106,17 @@ def test_second_deceleration_nlp_at_a_fixed_design_matches_the_exact_run():
     states, the cut at the first largest stroke moved by the NLP to where its velocity
     vanishes.  The NLP's largest stroke (made in the second deceleration, after the
     rebound and 0.6 s of free flight) must agree with the exact simulator's within the
-    verification's 1 mm with the wide smoothing band (measured 0.5 mm), and within 0.2 mm
+    verification's 1 mm with the wide smoothing band (measured 0.3 mm), and within 0.2 mm
     after the narrow stage a round runs when the wide band fails to verify (measured
-    0.06 mm: the band's error shrinks with it).  The cut must sit where the exact run
+    0.02 mm: the band's error shrinks with it).  The cut must sit where the exact run
     turns (its unloading event) within 0.1 ms, a thirtieth of the window's mean interval
-    (measured: 6 µs; a cut left where the mesh was laid would miss by the design's move,
+    (measured: 13 µs; a cut left where the mesh was laid would miss by the design's move,
     ~10 ms per 0.1 of scaled strength).  The design lies next to the brute-force optimum
-    (18.8 g, 23.6 Hz)."""
+    (21.3 g, 25.1 Hz), a little stronger."""
     sizing = build_sizing(load_sizing(PROBLEMS / "min-mass-three-axis.toml"))
     sub = _axis_problems(sizing)[0]
     free = free_variables(sub)
-    s = np.array([0.34, 0.75])
+    s = np.array([0.43, 0.82])
     exact = exact_row(sub, free, s, refine=False).exact
     nlp = NLP(sub, free, scenarios(sub, exact), {}, None, (s, s))
     w0 = nlp.guess(s)
@@ -176,3 +175,20 @@ def test_ctrl_c_during_ipopt_stops_the_solve(monkeypatch):
     with pytest.raises(KeyboardInterrupt):
         solve(sizing)
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+@pytest.mark.parametrize("samples", [41, pytest.param(256, marks=pytest.mark.slow)])
+def test_sampled_record_of_any_length_against_brute_force(samples: int):
+    """A measured pulse in a sizing problem: Table I's transport 80 ft/s pulse sampled at
+    ``samples`` points (every sample is a corner of the piecewise-linear record, so the
+    transcription must give each one a node however many there are).  The least peak of
+    an elastic–plastic seat with 1 ft of stroke over strength 8–40 g and f_n 3–30 Hz must
+    verify and lie within 1 % above the brute force of the exact simulator on the same
+    record (tests/bruteforce.py) and not below its refined optimum by more than its
+    resolution (1e-4)."""
+    base = pulses.table_i("transport", 80)
+    t = np.linspace(0.0, base.duration, samples)
+    record = pulses.Record(t, np.asarray(base(t)), name=f"{samples}-sample record")
+    result, best = _one_foot_seat_against_brute_force(record)
+    assert result.verified
+    assert best.value * (1 - 1e-4) <= result.objective["value"] <= best.grid_value * 1.01

@@ -140,14 +140,17 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
     """The best candidate of the local solves from ``seeds`` (every distinct basin, the
     best first) within the time budget.  No basin is skipped for its start's objective: a
     local solve can gain far more in one basin than in another (on cargo 130 ft/s the
-    second basin's start is worse and its optimum 0.18 % better)."""
+    second basin's start is worse and its optimum 0.18 % better).  The best basin's solve
+    runs to its end whatever it costs (a large NLP, such as a long sampled record's, may
+    take longer than the budget to build): the budget bounds the search of the others."""
     deadline = time.perf_counter() + budget
     best, verdict = None, False
     for k, seed in enumerate(seeds):
-        if time.perf_counter() > deadline:
+        if k and time.perf_counter() > deadline:
             say(f"time budget of {budget:g} s spent: basins {k + 1} to {len(seeds)} not solved")
             break
-        cand = from_start(problem, free, seed.s, seed.exact, max_rounds, verbose, deadline)
+        until = deadline if k else math.inf
+        cand = from_start(problem, free, seed.s, seed.exact, max_rounds, verbose, until)
         if cand is None:
             continue
         say(f"local solve {k + 1} of {len(seeds)}: {_cand_text(problem, cand)}")

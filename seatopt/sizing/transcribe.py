@@ -109,30 +109,31 @@ class TrajectoryNLP:
     settle: Callable[..., np.ndarray] | None = None
 
 
+KINK_ROOM = 4  # force-law kinks a mesh keeps nodes for beside the pulse's corners
+
+
 def mesh(pulse: Pulse, t_end: float, intervals: int, knots=(), t0: float = 0.0) -> np.ndarray:
-    """Exactly ``intervals`` mesh intervals on [t0, t_end], with every pulse corner and
+    """At least ``intervals`` mesh intervals on [t0, t_end], with every pulse corner and
     every extra knot a node.
 
     The solver passes the kink times of the exact simulation of the current design
     (contact, yield, crush, bottoming) as knots, so that no collocation polynomial
-    straddles a kink of the force law.  The count is fixed so that the NLP's structure
-    does not depend on the design: the K segments between knots get one interval each and
-    the rest by largest remainder in proportion to their length, so every interval is
-    shorter than t_end/(N − K).  Knots closer than a thousandth of t_end/N to a kept one are
-    merged; extra knots beyond N/2 are dropped (pulse corners first kept).
+    straddles a kink of the force law.  The count depends on the pulse and the window,
+    never on the design, so that the NLP's structure does not: ``intervals``, raised where
+    the pulse has many corners (a sampled record has one per sample) so that every corner
+    is a node with room left for :data:`KINK_ROOM` kinks.  The K segments between knots
+    get one interval each and the rest by largest remainder in proportion to their
+    length, so every interval is shorter than t_end/(N − K).  Knots closer than a
+    thousandth of t_end/N to a kept one are merged; extra knots beyond N/2 are dropped.
     """
     span = t_end - t0
-    tol = 1e-3 * span / intervals
     corners = [c for c in pulse.corners() if t0 < c < t_end]
+    intervals = max(intervals, 2 * (len(corners) + 1 + KINK_ROOM))
+    tol = 1e-3 * span / intervals
     extra = [k for k in knots if t0 < k < t_end]
     kept: list[float] = [t0, t_end]
     for k in [*sorted(corners), *sorted(extra)]:
         if len(kept) - 1 >= intervals // 2:
-            if k in corners:
-                raise ValueError(
-                    f"the pulse has {len(corners)} corners before t_end: give the "
-                    f"transcription more than {intervals} intervals"
-                )
             break
         if min(abs(k - q) for q in kept) > tol:
             kept.append(k)
