@@ -37,6 +37,7 @@ import casadi as ca
 import numpy as np
 
 from .backend import EXACT, is_symbolic
+from .statics import elastic_limit, force_deflection, post_elastic_energy
 from .units import parse, read_csv
 
 __all__ = [
@@ -286,7 +287,7 @@ class ForceLaw:
 class Elastic(ForceLaw):
     """Linear elastic seat, F = k x (Eq. 1), unbounded."""
 
-    k: float = 1.0
+    k: float
     slack: float = 0.0
     damping_ratio: float = 0.0
     smoothing: float = 1e-4
@@ -316,8 +317,8 @@ class ElasticPlastic(ForceLaw):
     unloading line, so a second deceleration meets the residual strength.
     """
 
-    k: float = 1.0
-    strength: float = 1.0
+    k: float
+    strength: float
     plateau: float | None = None
     hardening: float = 0.0
     break_at: float = math.inf
@@ -398,9 +399,9 @@ class Duplex(ForceLaw):
     Elastic: it unloads along the same curve (an elastic band holds the pedestal halves).
     """
 
-    k1: float = 1.0
-    preload: float = 1.0
-    k2: float = 1.0
+    k1: float
+    preload: float
+    k2: float
     slack: float = 0.0
     damping_ratio: float = 0.0
     smoothing: float = 1e-4
@@ -437,7 +438,7 @@ class Crushable(ForceLaw):
     floor structure, stiff again (stiffness k).  Unloading is elastic with stiffness k.
     """
 
-    crush_force: float = 1.0
+    crush_force: float
     stroke: float = 0.2032
     k: float = 1.0e7
     slack: float = 0.0
@@ -518,8 +519,6 @@ def from_static_test(
         breaking point (the same post-elastic energy as the curve, Fig. 14); break stroke
         at the breaking point.
     """
-    from .formulas import elastic_limit, force_deflection, post_elastic_energy
-
     where = str(path) if path is not None else "static test"
     if path is not None:
         deflection, force = read_csv(path, ("length", "force"))

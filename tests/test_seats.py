@@ -385,3 +385,18 @@ def test_symbolic_ramp_derivatives_are_exact_zero_or_one_far_from_the_kink():
         assert d2 == pytest.approx(sig * (1 - sig) / w, rel=1e-10)
     assert [float(v) for v in slope(-720 * w)] == [0.0, 0.0]
     assert [float(v) for v in slope(720 * w)] == [1.0, 0.0]
+
+
+@pytest.mark.parametrize(
+    ("law", "given"),
+    [
+        (seats.Elastic, {}),
+        (seats.ElasticPlastic, {"k": 1e5}),
+        (seats.Duplex, {"k1": 1e5, "preload": 1e3}),
+        (seats.Crushable, {}),
+    ],
+)
+def test_a_force_law_without_its_required_parameters_is_refused(law, given):
+    """A seat with a required parameter missing is an error, never a 1 N/m stand-in."""
+    with pytest.raises(TypeError, match="missing"):
+        law(**given)

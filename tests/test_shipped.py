@@ -11,15 +11,16 @@ preset or simulator) fails too.
 
 Tolerances:
 
-- the optimiser's verified objective at most 1 % above the brute-force optimum (the
-  issue's rule), and not below it by more than 1e-4 relative: the brute force resolves its
+- the optimiser's verified objective at most 0.1 % above the brute-force optimum (the
+  margin of the claim ``optimal``; the issue's rule was 1 %, and every shipped answer lies
+  within 3e-4), and not below it by more than 1e-4 relative: the brute force resolves its
   optimum to about 5e-5 (bisection of the force to 1e-5 of its range, Brent searches around
   the best local minima of its grid), and a verified answer further below would be a design
   the exact simulator rejects at a secondary timing the solver did not check;
 - the recomputed brute-force optimum equal to the pinned one within 1e-4 relative (the same
   computation; the margin covers integrator round-off);
-- the optimiser's objective within 1 % of the pinned optimum (the 1 % rule again, for the
-  fast case that does not recompute the brute force).
+- the optimiser's objective within 0.1 % of the pinned optimum (the same rule, for the
+  fast cases that do not recompute the brute force).
 """
 
 from __future__ import annotations
@@ -130,5 +131,5 @@ def test_shipped_problem_against_brute_force(name: str):
     assert best.value == pytest.approx(pinned.value, rel=1e-4)
     assert result.status == "optimal" and result.verified, result.message
     value = result.objective["value"]
-    assert value <= best.value * 1.01, (value, best)
+    assert value <= best.value * 1.001, (value, best)
     assert value >= best.value * (1 - 1e-4), (value, best)

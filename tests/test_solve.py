@@ -3,6 +3,7 @@
 import math
 import os
 import signal
+from dataclasses import replace
 from pathlib import Path
 
 import casadi as ca
@@ -192,3 +193,18 @@ def test_sampled_record_of_any_length_against_brute_force(samples: int):
     result, best = _one_foot_seat_against_brute_force(record)
     assert result.verified
     assert best.value * (1 - 1e-4) <= result.objective["value"] <= best.grid_value * 1.01
+
+
+def test_a_later_basin_close_to_the_answer_is_still_solved():
+    """Table I cargo 130 ft/s with a linear rise (the shipped problem's box otherwise): the
+    best basin's local optimum (11.0526 g) lies 0.19 % above the brute-force optimum,
+    11.031815 g (tests/bruteforce.py on this pulse, exact simulator only), which a second
+    basin, starting 0.55 % above the first answer, reaches.  The answer must be optimal
+    within 0.1 % of it: a driver that skips the second basin misses it (see
+    seatopt.sizing.pipeline.BASIN_GAP)."""
+    sizing = build_sizing(load_sizing(PROBLEMS / "min-peak-cargo-130.toml"))
+    case = sizing.load_cases[0]
+    linear = replace(case, pulse=pulses.table_i("cargo", 130, shape="linear"))
+    result = solve(replace(sizing, load_cases=(linear,)))
+    assert result.status == "optimal" and result.verified
+    assert 11.031815 * (1 - 1e-4) <= result.objective["value"] <= 11.031815 * 1.001

@@ -38,6 +38,7 @@ from .exact import FEASIBLE, exact_row
 from .local import better, from_start, near_optimum
 from .model import Sizing, SizingResult, design_values, free_variables, scaled
 from .screen import screen
+from .transcribe import size_factor
 
 __all__ = ["solve"]
 
@@ -140,17 +141,24 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
     """The best candidate of the local solves from ``seeds`` (every distinct basin, the
     best first) within the time budget.  No basin is skipped for its start's objective: a
     local solve can gain far more in one basin than in another (on cargo 130 ft/s the
-    second basin's start is worse and its optimum 0.18 % better).  The best basin's solve
-    runs to its end whatever it costs (a large NLP, such as a long sampled record's, may
-    take longer than the budget to build): the budget bounds the search of the others."""
+    second basin's start is worse and its optimum 0.18 % better).  The budget is for NLPs
+    of the problem's interval count and grows with the transcription a pulse with many
+    corners needs (:func:`.transcribe.size_factor`: a long sampled record's NLP takes
+    longer than the budget to build)."""
+    budget *= max(size_factor(c.pulse, problem.method.intervals) for c in problem.load_cases)
     deadline = time.perf_counter() + budget
     best, verdict = None, False
     for k, seed in enumerate(seeds):
-        if k and time.perf_counter() > deadline:
+        if time.perf_counter() > deadline:
             say(f"time budget of {budget:g} s spent: basins {k + 1} to {len(seeds)} not solved")
             break
-        until = deadline if k else math.inf
-        cand = from_start(problem, free, seed.s, seed.exact, max_rounds, verbose, until)
+        if _outclassed(seed, best):
+            say(
+                f"basin {k + 1} of {len(seeds)} not solved: its start lies more than "
+                f"{BASIN_GAP:.0%} above the answer"
+            )
+            continue
+        cand = from_start(problem, free, seed.s, seed.exact, max_rounds, verbose, deadline)
         if cand is None:
             continue
         say(f"local solve {k + 1} of {len(seeds)}: {_cand_text(problem, cand)}")
@@ -160,6 +168,24 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
     if best is not None and verdict and best["violation"] > FEASIBLE:
         best = {**best, "infeasible_detected": True}  # IPOPT's verdict from one start
     return best
+
+
+BASIN_GAP = 0.02
+"""How far (relative) a further basin's descended start may lie above the best verified
+local optimum and still get its local solve.  A later basin rarely beats an earlier
+one's verified optimum, and then from a start close to it: over the randomized suite
+(benchmarks/bench_random.py) none did by more than 1e-4, and on cargo 130 ft/s with a
+linear rise a second basin starting 0.55 % above the answer ends 0.18 % below it.  The
+solves this cut skips are about a fifth of the suite's solve time, and no answer of the
+suite changes with it."""
+
+
+def _outclassed(seed, best: dict | None) -> bool:
+    """Whether a feasible basin start lies more than :data:`BASIN_GAP` above the verified
+    answer ``best`` (an infeasible start is always solved: its NLP may reach the edge)."""
+    if best is None or not best["verified"] or seed.violation > FEASIBLE:
+        return False
+    return seed.objective > best["objective"] * (1 + BASIN_GAP)
 
 
 def _vertex_candidate(problem: Sizing, free, vertex: dict) -> dict:
