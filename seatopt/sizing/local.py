@@ -50,7 +50,8 @@ def from_start(
     :meth:`NLP.solve`); with ``cut`` the windows are cut at unloadings from the first
     round on (else from the first round that fails to verify on a run that unloads, see
     :func:`seatopt.sizing.exact.run_windows`).  No round starts, and IPOPT stops, past
-    ``deadline`` (a :func:`time.perf_counter` time); the best candidate so far is kept.
+    ``deadline`` (a :func:`time.process_time` time, see
+    :data:`seatopt.sizing.pipeline.TIME_BUDGET_S`); the best candidate so far is kept.
     Each round's design stays within :data:`TRUST` of the round's start."""
     backoff: dict = {}
     extra: list = []
@@ -64,7 +65,7 @@ def from_start(
     fallback = True
     nlp = w = None
     for round_ in range(max_rounds):
-        if time.perf_counter() > deadline:
+        if time.process_time() > deadline:
             break
         if round_ == 1:
             # Later rounds start next to a solution: one that IPOPT cannot finish within

@@ -139,7 +139,7 @@ class _IterationCap(ca.Callback):
 
     def eval(self, arg):
         self.count += self.STEP
-        late = time.perf_counter() > self.deadline
+        late = time.process_time() > self.deadline
         return [float(late or (self.limit is not None and self.count >= self.limit))]
 
 
@@ -330,7 +330,7 @@ class NLP:
                 "iteration_callback_step": _IterationCap.STEP,
             }
             if math.isfinite(self.deadline):  # IPOPT's own clock, checked every iteration
-                opts["ipopt.max_wall_time"] = max(self.deadline - time.perf_counter(), 0.05)
+                opts["ipopt.max_cpu_time"] = max(self.deadline - time.process_time(), 0.05)
             self._solvers[kind] = ca.nlpsol("sizing", "ipopt", self._nlp, opts)
         return self._solvers[kind]
 

@@ -44,8 +44,10 @@ __all__ = ["solve"]
 
 
 TIME_BUDGET_S = 3.0
-"""Wall time the local solves of one axis may take by default (IPOPT stops at it): the
-axes of a problem are independent sub-problems, each solved as if alone."""
+"""CPU time (s, of this process) the local solves of one axis may take by default (IPOPT
+stops at it): the axes of a problem are independent sub-problems, each solved as if alone.
+CPU time, not wall time, so that a loaded machine (a Pareto sweep's other workers, a test
+run beside it) gives the answers an idle one does, only later."""
 
 
 def solve(
@@ -76,7 +78,7 @@ def solve(
     progress : callable, optional
         Called with a line per stage (the command line prints them on a terminal).
     time_budget : float
-        Wall time (s) the local solves of each axis may take; past it none starts and
+        CPU time (s) the local solves of each axis may take; past it none starts and
         IPOPT stops, and the answer is the best verified design so far.
 
     Returns
@@ -146,10 +148,10 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
     corners needs (:func:`.transcribe.size_factor`: a long sampled record's NLP takes
     longer than the budget to build)."""
     budget *= max(size_factor(c.pulse, problem.method.intervals) for c in problem.load_cases)
-    deadline = time.perf_counter() + budget
+    deadline = time.process_time() + budget
     best, verdict = None, False
     for k, seed in enumerate(seeds):
-        if time.perf_counter() > deadline:
+        if time.process_time() > deadline:
             say(f"time budget of {budget:g} s spent: basins {k + 1} to {len(seeds)} not solved")
             break
         if _outclassed(seed, best):
