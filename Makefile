@@ -44,10 +44,17 @@ reports: $(STAMP)
 	  fi; \
 	done; test -z "$$failed" || { echo "make reports: failed:$$failed"; exit 1; }
 
-## Every benchmark in benchmarks/, each printing JSON.
+## Every benchmark in benchmarks/, each writing its JSON to benchmarks/results/, then the
+## table of their figures, benchmarks/RESULTS.md.
 bench: $(STAMP)
 	$(BIN)/python -m pip install --quiet -e '.[test,bench]'
-	for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+	mkdir -p benchmarks/results
+	for b in benchmarks/bench_*.py; do \
+	  echo "== $$b"; \
+	  $(BIN)/python $$b > benchmarks/results/$$(basename $$b .py).json.part || exit 1; \
+	  mv benchmarks/results/$$(basename $$b .py).json.part benchmarks/results/$$(basename $$b .py).json; \
+	done
+	$(BIN)/python benchmarks/results_table.py > benchmarks/RESULTS.md
 
 clean:
 	rm -rf $(VENV) out

@@ -1,6 +1,6 @@
 """Benchmark: a 30-point Pareto front of a single-load-case problem, 1 and 2 workers.
 
-The target (issue 6): the front in under 30 s with 2 workers, and at least 1.7 times
+The target: the front in under 30 s with 2 workers, and at least 1.7 times
 faster with 2 workers than with 1, measured in the same run.  The problem is the shipped
 least-peak problem (Table I transport 80 ft/s, elastic–plastic seat), the front peak g
 against stroke, 30 stroke limits over the default range (0.5 to 1.5 times its 1 ft).

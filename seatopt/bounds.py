@@ -74,8 +74,6 @@ occupant stops exactly at t* with x(t*) = D.
 
 from __future__ import annotations
 
-import argparse
-import json
 import math
 import time
 import warnings
@@ -87,7 +85,7 @@ import numpy as np
 from scipy.optimize import OptimizeResult
 
 from .pulses import Composite, Pulse, Record, Sequence
-from .units import G0, convert, parse
+from .units import G0, parse
 
 __all__ = [
     "BoundResult",
@@ -99,7 +97,6 @@ __all__ = [
     "family_bound",
     "check_feasible",
     "step_integrals",
-    "register",
     "SCHEMES",
 ]
 
@@ -688,107 +685,3 @@ def check_feasible(
         excess_g=max(least - tol, 0.0),
         stroke_shortfall=max(sb.stroke - S, 0.0),
     )
-
-
-# --------------------------------------------------------------------------- CLI
-
-
-def _cmd_bound(args: argparse.Namespace) -> int:
-    """A plain problem: its pulse and occupant against --stroke and/or --peak.  A sizing
-    problem: each load case against --stroke/--peak or else its axis's own limits; a
-    secondary at its worst start is bounded at its nominal start, a lower bound for the
-    worst one too (every seat's worst-start peak is at least its peak there)."""
-    from .problem import build_pulse, build_sizing, is_sizing, load, load_sizing
-
-    dt = parse(args.dt, "time", "--dt")
-    S = None if args.stroke is None else parse(args.stroke, "length", "--stroke")
-    P = None if args.peak is None else parse(args.peak, "acceleration", "--peak")
-    if not is_sizing(args.problem):
-        if S is None and P is None:
-            raise SystemExit("seatopt bound: give --stroke, --peak, or both")
-        problem = load(args.problem)
-        occ = problem.occupant
-        kw = dict(mass=occ.mass, weight=occ.weight, dt=dt)
-        cases = [("", build_pulse(problem), kw, S, P)]
-        title = problem.title
-    else:
-        problem = load_sizing(args.problem)
-        sizing = build_sizing(problem)
-        cases = []
-        for case in sizing.load_cases:
-            axis = sizing.axis(case.axis)
-            kw = dict(mass=sizing.mass, weight=case.weight, dt=dt)
-            stroke = axis.stroke_limit if S is None else S
-            peak = axis.peak_limit if P is None else P
-            cases.append((case.name, case.pulse, kw, stroke, peak))
-        title = problem.title
-    out: dict[str, Any] = {"problem": str(args.problem), "title": title, "load_cases": []}
-    code = 0
-    blocks = []
-    for name, pulse, kw, stroke, peak in cases:
-        figures, rows, feasible = _bounds_of(pulse, kw, stroke, peak)
-        out["load_cases"].append({"name": name, **figures})
-        code = max(code, 0 if feasible in (None, True) else 1)
-        blocks.append((name, pulse, rows))
-    if len(cases) == 1:
-        out.update(out.pop("load_cases")[0])
-        out.pop("name")
-    if args.json:
-        print(json.dumps(out, indent=2))
-        return code
-    print(f"{title or args.problem}\n")
-    for name, pulse, rows in blocks:
-        if name:
-            print(f"  {name}")
-        print(f"  floor pulse            peak {pulse.peak / G0:.2f} g, ΔV {pulse.delta_v:.3f} m/s")
-        for k, v in rows:
-            print(f"  {k:22s} {v}")
-    return code
-
-
-def _bounds_of(pulse, kw: dict, S: float | None, P: float | None):
-    """The least peak for stroke S and the least stroke for peak P (either may be None):
-    (JSON figures, printed rows, whether S and P are jointly feasible or None)."""
-    out: dict[str, Any] = {}
-    rows: list[tuple[str, str]] = []
-    feasible = None
-    if S is not None:
-        r = peak_bound(pulse, S, **kw)
-        out["peak_bound"] = {"stroke_m": S, "peak_g": r.peak_g, "status": r.status}
-        rows.append(
-            ("stroke available", f"{S * 1e3:.1f} mm ({convert(S, 'in', 'length'):.2f} in)")
-        )
-        rows.append(("least possible peak", f"{r.peak_g:.2f} g  [{r.status}, {r.solver}]"))
-    if P is not None:
-        r = stroke_bound(pulse, P, **kw)
-        out["stroke_bound"] = {"peak_g": P / G0, "stroke_m": r.stroke, "status": r.status}
-        rows.append(("peak allowed", f"{P / G0:.2f} g"))
-        rows.append(
-            (
-                "least possible stroke",
-                f"{r.stroke * 1e3:.1f} mm ({r.stroke / 0.0254:.2f} in)  [{r.status}]",
-            )
-        )
-    if S is not None and P is not None:
-        feasible = bool(out["peak_bound"]["peak_g"] <= P / G0 * (1 + 1e-9))
-        out["feasible"] = feasible
-        rows.append(("verdict", "feasible" if feasible else "INFEASIBLE even for an ideal seat"))
-    return out, rows, feasible
-
-
-def register(subparsers: Any) -> None:
-    """Add the ``bound`` verb to the ``seatopt`` command's subparsers."""
-    p = subparsers.add_parser(
-        "bound", help="the physical limit: least peak for a stroke, least stroke for a peak"
-    )
-    p.add_argument(
-        "problem",
-        help="problem file (TOML): its pulse and occupant, or a sizing problem's load cases",
-    )
-    p.add_argument("--stroke", help='available stroke, e.g. "12 in" (default: the axis\'s)')
-    p.add_argument(
-        "--peak", help='allowed peak occupant deceleration, e.g. "20 g" (default: the axis\'s)'
-    )
-    p.add_argument("--dt", default="1e-4 s", help="time step (default 0.1 ms)")
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
-    p.set_defaults(func=_cmd_bound)

@@ -34,10 +34,8 @@ start, and the best is refined by a bounded Brent search.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import math
-import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal
@@ -54,7 +52,7 @@ from scipy import signal
 from scipy.optimize import minimize_scalar
 
 from . import formulas, pulses, seats
-from .executor import default_out, save_figure
+from .executor import save_figure
 from .problem import (
     Accel,
     ForceOrG,
@@ -80,7 +78,6 @@ __all__ = [
     "design_chart",
     "figure",
     "write_outputs",
-    "register",
     "FT_LB",
     "LBF",
 ]
@@ -807,41 +804,3 @@ def write_outputs(res: DesignChart, out: Path, stem: str = "design-chart") -> li
     _write_csv(paths[1], res.rows())
     _write_csv(paths[2], res.curve_rows())
     return paths
-
-
-# --------------------------------------------------------------------------- CLI
-
-
-def _handler(args: argparse.Namespace) -> int:
-    try:
-        config = load(args.config)
-    except DesignChartError as exc:
-        print(f"seatopt: {exc}", file=sys.stderr)
-        return 2
-    res = design_chart(config)
-    print(config.title or str(args.config))
-    print(f"strength family: {res.family_text}; secondary f_a = {res.f_a:.2f} cps")
-    print(res.table())
-    if config.exact.enabled:
-        print(f"({res.simulations} exact simulations)")
-    for note in res.notes:
-        print(f"warning: {note}", file=sys.stderr)
-    out = Path(args.out) if args.out else default_out("design-chart", args.config)
-    paths = write_outputs(res, out)
-    print("wrote " + ", ".join(str(p) for p in paths))
-    return 0
-
-
-def register(subparsers: Any) -> None:
-    """Add the ``design-chart`` verb to an argparse subparsers object."""
-    p = subparsers.add_parser(
-        "design-chart",
-        help="the report's design chart (Fig. 15) with its exact time-domain check",
-    )
-    p.add_argument(
-        "config", help="design-chart file (TOML), e.g. problems/design-chart-transport-80.toml"
-    )
-    p.add_argument(
-        "--out", help="folder for the PNG and CSVs (default out/design-chart-<config name>)"
-    )
-    p.set_defaults(func=_handler)

@@ -25,7 +25,6 @@ Example
 
 from __future__ import annotations
 
-import argparse
 import json
 import math
 import os
@@ -49,8 +48,7 @@ __all__ = [
     "Executor",
     "SweepResult",
     "sweep",
-    "add_arguments",
-    "executor_from_args",
+    "MAX_WORKERS",
 ]
 
 
@@ -610,6 +608,10 @@ def _process_pool(workers: int, preload: tuple[str, ...]):
 _DASK_TIMEOUT = 30.0  # s to reach a scheduler before giving up
 
 
+MAX_WORKERS = max(8, 4 * (os.cpu_count() or 1))
+"""More local processes than this only queue on the machine's cores (use ``--dask``)."""
+
+
 def _local_workers(address: str) -> int | None:
     """N of ``local`` or ``local:N`` (the machine's cores for ``local``); None otherwise."""
     if address != "local" and not address.startswith("local:"):
@@ -811,63 +813,3 @@ def _collect(fut, key: str, checkpoint: Checkpoint | None, result: SweepResult) 
         value = json.loads(json.dumps(value, allow_nan=True))
     result.done[key] = value
 
-
-# --------------------------------------------------------------------------- CLI options
-
-
-def default_out(verb: str, source: str | os.PathLike | None = None) -> Path:
-    """Where a verb writes without ``--out``: ``out/<verb>-<problem stem>`` (``out/<verb>``
-    without a problem), never the committed ``reports/``, which only an explicit ``--out``
-    (``make charts``, ``make reports``) rewrites."""
-    return Path("out") / (verb if source is None else f"{verb}-{Path(source).stem}")
-
-
-def whole_number(lo: int, hi: int | None = None):
-    """An argparse type: a whole number in [lo, hi] (no upper limit if ``hi`` is None), or
-    argparse's usage error naming the flag, the value and the range."""
-
-    def parse(text: str) -> int:
-        try:
-            n = int(text)
-        except ValueError:
-            n = None
-        if n is None or n < lo or (hi is not None and n > hi):
-            rule = f"a whole number ≥ {lo}" if hi is None else f"a whole number from {lo} to {hi}"
-            raise argparse.ArgumentTypeError(f"must be {rule}, got {text!r}")
-        return n
-
-    return parse
-
-
-_positive_int = whole_number(1)
-
-MAX_WORKERS = max(8, 4 * (os.cpu_count() or 1))
-"""More local processes than this only queue on the machine's cores (use ``--dask``)."""
-
-
-def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """Add ``--workers N``, ``--dask ADDRESS`` and ``--resume`` to a CLI verb's parser."""
-    where = parser.add_mutually_exclusive_group()
-    where.add_argument(
-        "--workers",
-        type=whole_number(1, MAX_WORKERS),
-        default=1,
-        metavar="N",
-        help="run the points in N processes on this machine (default 1: in this process)",
-    )
-    where.add_argument(
-        "--dask",
-        metavar="ADDRESS",
-        help="send the points to a Dask distributed scheduler, e.g. tcp://host:8786, or to "
-        "local[:N], a local cluster of N worker processes started for this run",
-    )
-    parser.add_argument(
-        "--resume",
-        action="store_true",
-        help="continue an interrupted run from the points saved in its output folder",
-    )
-
-
-def executor_from_args(args: argparse.Namespace) -> Executor:
-    """The :class:`Executor` that :func:`add_arguments`' options ask for."""
-    return Executor(workers=getattr(args, "workers", 1), dask=getattr(args, "dask", None))

@@ -14,7 +14,6 @@ Eq. 8b energy is 32/32.174 = 0.54 % below the report's own arithmetic, whose slu
 
 from __future__ import annotations
 
-import argparse
 import csv
 import math
 import time
@@ -34,7 +33,7 @@ from scipy.optimize import brentq, minimize_scalar  # noqa: E402
 
 from . import design_chart as dc  # noqa: E402
 from . import formulas, pulses, seats  # noqa: E402
-from .executor import default_out, save_figure  # noqa: E402
+from .executor import save_figure  # noqa: E402
 from .simulate import simulate  # noqa: E402
 from .units import G_REPORT  # noqa: E402
 
@@ -50,7 +49,6 @@ __all__ = [
     "design_config",
     "stated_numbers",
     "write_charts",
-    "register",
 ]
 
 G = G_REPORT
@@ -1250,30 +1248,3 @@ def _readme_exact(res: dc.DesignChart | None) -> list[str]:
         + [f"- {note}" for note in res.notes]
         + ([""] if res.notes else [])
     )
-
-
-# --------------------------------------------------------------------------- CLI
-
-
-def _handler(args: argparse.Namespace) -> int:
-    t0 = time.perf_counter()
-    out = args.out or default_out("charts")
-    timings = write_charts(out)
-    for name, sec in timings.items():
-        print(f"  {name:14s} {sec:6.2f} s")
-    print(
-        f"wrote {len(CHARTS)} charts, the design chart and README.md to {out} "
-        f"in {time.perf_counter() - t0:.1f} s"
-    )
-    return 0
-
-
-def register(subparsers: Any) -> None:
-    """Add the ``charts`` verb to an argparse subparsers object."""
-    p = subparsers.add_parser(
-        "charts", help="regenerate NACA Report 1332's charts, their data and numbers table"
-    )
-    p.add_argument(
-        "--out", help="output folder (default out/charts; make charts: reports/naca1332)"
-    )
-    p.set_defaults(func=_handler)

@@ -70,7 +70,6 @@ stroke for the axis's peak limit on a stroke–mass chart.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import dataclasses
 import io
@@ -78,6 +77,7 @@ import json
 import math
 import time
 import tomllib
+from collections.abc import Sequence
 from concurrent.futures import BrokenExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -85,7 +85,8 @@ from typing import Any
 
 import numpy as np
 
-from .problem import ProblemError, SizingProblem, build_sizing, load_sizing
+from .problem import ProblemError, SizingProblem
+from .results import result_json
 from .sizing import FEASIBLE, Sizing, solve
 from .units import G0, UnitError, parse
 
@@ -102,7 +103,10 @@ __all__ = [
     "design_chart_points",
     "figure",
     "write_outputs",
-    "register",
+    "settings",
+    "x_span",
+    "display",
+    "MAX_POINTS",
 ]
 
 QUANTITIES: dict[str, tuple[str, str]] = {
@@ -316,11 +320,9 @@ def solve_point(sizing: Sizing, starts: int, start: dict | None = None) -> dict:
         ``status``, ``verified``, ``message``, ``objective``, ``design``, ``load_cases``
         (exact figures), ``active``, ``solve_time_s``, and ``mass_kg`` of the design.
     """
-    from .cli import _result_json
-
     kw = {} if start is None else {"start": start}
     result = solve(sizing, starts=starts, **kw)
-    record = _plain(_result_json(result))
+    record = _plain(result_json(result))
     record["mass_kg"] = _seat_mass(sizing, record["design"]) if record["design"] else None
     return record
 
@@ -1070,8 +1072,21 @@ _STYLE = {
 }
 
 
-def _display(name: str, values):
-    """SI values of a quantity in the chart's unit: mm, g, kg."""
+def display(name: str, values: Any) -> np.ndarray:
+    """SI values of a quantity in the unit of the front's chart and table.
+
+    Parameters
+    ----------
+    name : str
+        A quantity of :data:`QUANTITIES`, optionally with an axis (``"stroke:vertical"``).
+    values : float or array_like
+        Values in SI (m, g, kg).
+
+    Returns
+    -------
+    numpy.ndarray
+        The values in mm (stroke), g or kg.
+    """
     base = _split(name)[0]
     v = np.asarray(values, dtype=float)
     return v * 1e3 if base == "stroke" else v
@@ -1110,8 +1125,8 @@ def figure(
     line = sorted((p for p in pts if p["mark"] == "front"), key=lambda p: p["x"])
     if line:
         ax.plot(
-            _display(spec.x, [p["x"] for p in line]),
-            _display(spec.y, [p["y"] for p in line]),
+            display(spec.x, [p["x"] for p in line]),
+            display(spec.y, [p["y"] for p in line]),
             "-",
             color="C0",
             lw=1.4,
@@ -1121,8 +1136,8 @@ def figure(
         with_xy = [p for p in pts if p["mark"] == mark and p["x"] is not None]
         if with_xy:
             ax.plot(
-                _display(spec.x, [p["x"] for p in with_xy]),
-                _display(spec.y, [p["y"] for p in with_xy]),
+                display(spec.x, [p["x"] for p in with_xy]),
+                display(spec.y, [p["y"] for p in with_xy]),
                 zorder=3,
                 **style,
             )
@@ -1131,8 +1146,8 @@ def figure(
     for k, dp in enumerate(design_points or []):
         xy = {"stroke": dp["stroke_m"], "peak_g": dp["peak_g"]}
         ax.plot(
-            _display(spec.x, xy[_split(spec.x)[0]]),
-            _display(spec.y, xy[_split(spec.y)[0]]),
+            display(spec.x, xy[_split(spec.x)[0]]),
+            display(spec.y, xy[_split(spec.y)[0]]),
             marker="D" if k == 0 else "s",
             color="C2",
             mfc="none" if k == 0 else "C2",
@@ -1144,8 +1159,8 @@ def figure(
     opt = front.optimum
     if opt is not None and opt["x"] is not None:
         ax.plot(
-            _display(spec.x, opt["x"]),
-            _display(spec.y, opt["y"]),
+            display(spec.x, opt["x"]),
+            display(spec.y, opt["y"]),
             marker="*",
             color="C3",
             ms=16,
@@ -1193,7 +1208,7 @@ def _draw_unplaced(ax, spec: FrontSpec, pts: list[dict], transforms) -> None:
     if not pts:
         return
     on_x = _split(spec.x)[0] == spec.swept
-    values = _display(spec.swept_name, [p["limit"] for p in pts])
+    values = display(spec.swept_name, [p["limit"] for p in pts])
     if on_x:
         trans = transforms.blended_transform_factory(ax.transData, ax.transAxes)
         xy = (values, np.full(len(pts), 0.03))
@@ -1216,8 +1231,8 @@ def _draw_limit(ax, spec: FrontSpec, limit: dict | None):
     text = "no seat can lie in the shaded region (seatopt.bounds)"
     if limit["kind"] == "curve":
         xy = {"stroke": np.asarray(limit["stroke_m"]), "peak_g": np.asarray(limit["peak_g"])}
-        xs = _display(spec.x, xy[_split(spec.x)[0]])
-        ys = _display(spec.y, xy[_split(spec.y)[0]])
+        xs = display(spec.x, xy[_split(spec.x)[0]])
+        ys = display(spec.y, xy[_split(spec.y)[0]])
         order = np.argsort(xs)
         xs, ys = xs[order], ys[order]
         ax.plot(xs, ys, "k--", lw=1.4, label="least peak of any seat (LP bound)", zorder=1)
@@ -1230,7 +1245,7 @@ def _draw_limit(ax, spec: FrontSpec, limit: dict | None):
     else:
         v, name = limit["stroke_m"], "stroke"
         what = f"least stroke of any seat within {limit['peak_g']:.1f} g: {v * 1e3:.0f} mm"
-    d = float(_display(name, v))
+    d = float(display(name, v))
     if _split(spec.x)[0] == name:
         ax.axvline(d, color="k", ls="--", lw=1.4, label=what)
         return lambda xl, yl: ax.axvspan(min(xl[0], d), d, label=text, **hatch)
@@ -1238,7 +1253,7 @@ def _draw_limit(ax, spec: FrontSpec, limit: dict | None):
     return lambda xl, yl: ax.axhspan(min(yl[0], d), d, label=text, **hatch)
 
 
-# --------------------------------------------------------------------------- files and CLI
+# --------------------------------------------------------------------------- files and settings
 
 
 def write_outputs(
@@ -1305,47 +1320,23 @@ def settings(problem: SizingProblem, sizing: Sizing, x=None, y=None, points=None
         raise ProblemError(f"{problem.source}: {exc}") from None
 
 
-def _cmd_pareto(args: argparse.Namespace) -> int:
-    from .executor import Checkpoint, default_out, executor_from_args
-    from .provenance import provenance, run_options, study
+def x_span(front: Front, design_points: Sequence[dict] = ()) -> tuple[float, float] | None:
+    """The stroke range the limit curve of a front's figure should cover.
 
-    problem = load_sizing(args.problem)
-    sizing = build_sizing(problem)
-    spec = settings(problem, sizing, args.x, args.y, args.points, args.range)
-    out = Path(args.out or default_out("pareto", args.problem))
-    out.mkdir(parents=True, exist_ok=True)
-    with executor_from_args(args) as ex:
-        front = pareto(
-            sizing,
-            spec,
-            executor=ex,
-            checkpoint=Checkpoint(
-                out / "pareto.checkpoint.jsonl", study(args.problem, run_options(args))
-            ),
-            resume=args.resume,
-            starts=problem.options.starts,
-            optimum=not args.no_optimum,
-            warm=not args.cold,
-            check=not args.no_check,
-            title=problem.title,
-            source=str(args.problem),
-        )
-    design = design_chart_points(problem, sizing, spec)
-    limit = None if args.no_limit else limit_overlay(sizing, spec, _x_span(front, design))
-    fig = figure(front, limit, design)
-    paths = write_outputs(front, out, fig, provenance=provenance(args.problem, run_options(args)))
-    _print_front(front)
-    print("\nwrote " + ", ".join(str(p) for p in paths))
-    if front.interrupted:
-        why = front.stopped or "interrupted"
-        print(f"{why}: the points done are kept; rerun with --resume to finish")
-        return 130
-    return 0 if front.counts().get("front", 0) >= 2 else 1
+    Parameters
+    ----------
+    front : Front
+        The computed front.
+    design_points : sequence of dict
+        The design-chart points drawn with it (:func:`design_chart_points`).
 
-
-def _x_span(front: Front, design_points=()) -> tuple[float, float] | None:
-    """The stroke range the limit curve should cover: the ε range, every point's and the
-    design-chart points'."""
+    Returns
+    -------
+    tuple of float or None
+        (least, largest) stroke in m over the ε range, every point and the design-chart
+        points, the least lowered by a tenth; None if the front does not limit the
+        stroke.
+    """
     spec = front.spec
     if spec.swept != "stroke":
         return None
@@ -1357,51 +1348,5 @@ def _x_span(front: Front, design_points=()) -> tuple[float, float] | None:
     return min(vals) * 0.9, max(vals)
 
 
-def _print_front(front: Front) -> None:
-    spec = front.spec
-    ux = {"stroke": "mm", "peak_g": "g", "mass": "kg"}
-    print(f"{front.title or front.source}: {spec.y} against {spec.x}\n")
-    print(f"  {'#':>3} {'limit':>10} {spec.x:>16} {spec.y:>16}  mark")
-    for p in front.points:
-        lim = float(_display(spec.swept_name, p["limit"]))
-        x = "" if p["x"] is None else f"{float(_display(spec.x, p['x'])):.4g}"
-        y = "" if p["y"] is None else f"{float(_display(spec.y, p['y'])):.4g}"
-        print(f"  {p['index']:3d} {lim:10.4g} {x:>16} {y:>16}  {p['mark']}")
-    print(f"\n  units: limit and coordinates in {', '.join(f'{k} {v}' for k, v in ux.items())}")
-    print(f"  {front.counts()}; {front.wall_s:.1f} s wall, {front.workers}")
-
-
 MAX_POINTS = 200
 """The most points a front is asked for: each is a verified solve of seconds."""
-
-
-def register(subparsers: Any) -> None:
-    """Add the ``pareto`` verb to the ``seatopt`` command's subparsers."""
-    from .executor import add_arguments, whole_number
-
-    p = subparsers.add_parser(
-        "pareto", help="a Pareto front of two quantities (epsilon-constraint), verified"
-    )
-    p.add_argument("problem", help="sizing problem (TOML)")
-    p.add_argument("--x", help="quantity on the x axis: stroke, peak_g or mass (default stroke)")
-    p.add_argument("--y", help="quantity on the y axis (default: the problem's objective)")
-    p.add_argument(
-        "--points", type=whole_number(2, MAX_POINTS), help="number of points (default 12)"
-    )
-    p.add_argument(
-        "--range", nargs=2, metavar=("LOW", "HIGH"), help='range of the limit, e.g. "4 in" "18 in"'
-    )
-    p.add_argument("--out", help="folder for pareto.json, pareto.csv, pareto.png")
-    p.add_argument("--no-optimum", action="store_true", help="do not solve the shipped problem")
-    p.add_argument("--no-limit", action="store_true", help="do not draw the physical limit")
-    p.add_argument(
-        "--cold", action="store_true", help="solve every point from cold (no warm starts)"
-    )
-    p.add_argument(
-        "--no-check",
-        action="store_true",
-        help="do not solve the warm-started points once more from cold (faster, but a point "
-        "may stay in its neighbour's worse basin)",
-    )
-    add_arguments(p)
-    p.set_defaults(func=_cmd_pareto)

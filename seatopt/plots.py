@@ -1,6 +1,11 @@
-"""Matplotlib figures.  Every function returns a Figure and never calls ``show()``."""
+"""Matplotlib figures: one figure per function, never ``show()``; and the time histories
+of a sizing result's load cases, written as figures and CSV files.
+"""
 
 from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib
 
@@ -10,9 +15,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-from .simulate import Trajectory  # noqa: E402
+from .executor import save_figure, write_atomic  # noqa: E402
+from .pulses import Pulse  # noqa: E402
+from .simulate import Trajectory, simulate  # noqa: E402
 
-__all__ = ["time_history"]
+if TYPE_CHECKING:  # the sizing package imports CasADi: only the type checker needs it here
+    from .sizing import Sizing, SizingResult
+
+__all__ = ["time_history", "plot_step", "design_text", "solution_plots"]
 
 _MARKED = ("yield", "crush", "bottoming", "preload", "unloading", "break", "contact")
 
@@ -117,3 +127,113 @@ def _event_lines(ax, tr: Trajectory, most: int = 12) -> None:
                 fontsize=7,
                 color="0.4",
             )
+
+
+def plot_step(pulse: Pulse) -> float:
+    """The output spacing of a time history that is to be plotted.
+
+    Peaks and events are exact on any output grid; only a figure needs a fine one.
+
+    Parameters
+    ----------
+    pulse : seatopt.pulses.Pulse
+        The floor pulse of the run.
+
+    Returns
+    -------
+    float
+        Seconds between output points: about 2000 points over the pulse.
+    """
+    return max(pulse.end, 1e-3) / 2000
+
+
+_FORCES = ("strength", "plateau", "preload", "crush_force")
+_LENGTHS = ("break_stroke", "stroke")
+
+
+def design_text(design: dict[str, float], weight: float) -> str:
+    """A design's parameters on one line, for the heading of a figure.
+
+    Parameters
+    ----------
+    design : dict
+        One axis's design {parameter: SI value}.
+    weight : float
+        The occupant's weight (N), the unit of a force in g.
+
+    Returns
+    -------
+    str
+        Forces in N and in g of the weight, lengths in mm, frequencies in Hz; other
+        parameters are left out.
+    """
+    parts = []
+    for name, value in design.items():
+        label = name.replace("_", " ")
+        if name in _FORCES:
+            parts.append(f"{label} {value:.5g} N ({value / weight:.3g} g)")
+        elif name in _LENGTHS:
+            parts.append(f"{label} {value * 1e3:.4g} mm")
+        elif name.endswith("frequency"):
+            parts.append(f"{label} {value:.4g} Hz")
+    return ", ".join(parts)
+
+
+def solution_plots(
+    sizing: Sizing, result: SizingResult, out: Path, fmt: str = "png"
+) -> tuple[list[str], list[str]]:
+    """Each load case's exact time history at a sizing result's design.
+
+    A secondary pulse starts at the worst time the result found.
+
+    Parameters
+    ----------
+    sizing : seatopt.sizing.Sizing
+        The sizing problem.
+    result : seatopt.sizing.SizingResult
+        Its answer; without a design nothing is written.
+    out : Path
+        The folder to write into (it must exist).
+    fmt : str
+        The figures' format: png, svg or pdf.
+
+    Returns
+    -------
+    figures : list of str
+        The paths of ``time-history-N.<fmt>``, the figures with the stroke limit and the
+        design drawn, N counting the load cases from 1.
+    tables : list of str
+        The paths of ``time-history-N.csv``, the same runs as tables.
+    """
+    from .sizing.exact import scenario_pulse
+
+    figures: list[str] = []
+    tables: list[str] = []
+    if not result.design:
+        return figures, tables
+    for i, (case, lc) in enumerate(zip(sizing.load_cases, result.load_cases, strict=True)):
+        axis = sizing.axis(case.axis)
+        seat = axis.seat(result.design[axis.name], sizing.mass, 1e-4)
+        pulse = scenario_pulse(case, lc["worst_secondary_start_s"])
+        tr = simulate(
+            seat,
+            pulse,
+            mass=sizing.mass,
+            weight=case.weight,
+            v0=case.v0,
+            g=sizing.g,
+            dt_out=plot_step(pulse),
+        )
+        fig = time_history(
+            tr,
+            title=f"{case.name}: optimum, exact simulation",
+            stroke_limit=axis.stroke_limit,
+            design=design_text(result.design[axis.name], sizing.mass * sizing.g),
+        )
+        path = out / f"time-history-{i + 1}.{fmt}"
+        save_figure(fig, path)
+        figures.append(str(path))
+        table = out / f"time-history-{i + 1}.csv"
+        write_atomic(table, tr.to_csv())
+        tables.append(str(table))
+    return figures, tables

@@ -51,10 +51,7 @@ secondary pulses superimposed.  :func:`fit_pulse` does this as a tool:
 
 from __future__ import annotations
 
-import argparse
-import json
 import math
-import sys
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
@@ -64,7 +61,6 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.signal import filtfilt, freqz
 
-from .executor import save_figure, write_atomic
 from .pulses import Composite, HalfSine, Trapezoid, check_samples, from_csv
 from .units import G0
 
@@ -79,7 +75,7 @@ __all__ = [
     "fit_pulse",
     "FitResult",
     "plot_fit",
-    "register",
+    "MAX_SECONDARIES",
 ]
 
 CFC_CLASSES = (60, 180, 600, 1000)
@@ -478,7 +474,7 @@ def _result(p, k, t, raw, y, fs, cfc, dv_rec, bic, prune) -> FitResult:
     )
 
 
-# --------------------------------------------------------------------------- plot and CLI
+# --------------------------------------------------------------------------- plot
 
 
 def plot_fit(fit: FitResult, title: str = "", g: float = G0):
@@ -508,66 +504,5 @@ def plot_fit(fit: FitResult, title: str = "", g: float = G0):
     return fig
 
 
-def _cmd_fit_pulse(args: argparse.Namespace) -> int:
-    try:
-        fit = fit_pulse(args.record, cfc=args.cfc, max_secondaries=args.max_secondaries)
-    except ValueError as exc:
-        where = "" if str(exc).startswith(str(args.record)) else f"{args.record}: "
-        print(f"seatopt fit-pulse: {where}{exc}", file=sys.stderr)
-        return 2
-    text = fit.to_toml()
-    if args.out:
-        out = Path(args.out)
-        write_atomic(out, text)
-        png = Path(args.plot) if args.plot else out.with_suffix(".png")
-        save_figure(plot_fit(fit), png)
-    summary = {
-        "record": str(args.record),
-        "cfc": fit.cfc,
-        "t0_s": fit.t0,
-        "base": {
-            "peak_g": fit.base.amplitude / G0,
-            "rise_s": fit.base.rise,
-            "dwell_s": fit.base.dwell,
-            "decay_s": fit.base.decay,
-        },
-        "secondaries": [
-            {"peak_g": s.amplitude / G0, "duration_s": s.width, "start_s": s.start}
-            for s in fit.secondaries
-        ],
-        "delta_v_record_m_s": fit.delta_v_record,
-        "delta_v_fit_m_s": fit.delta_v_fit,
-        "rms_residual_g": fit.residual / G0,
-    }
-    if args.json:
-        print(json.dumps(summary, indent=2))
-    else:
-        print(text, end="")
-        if args.out:
-            print(f"\nwrote {args.out} and {png}")
-    return 0
-
-
 MAX_SECONDARIES = 8
 """The most secondary pulses a fit tries: the report's model has one or two on a base."""
-
-
-def register(subparsers: Any) -> None:
-    """Add the ``fit-pulse`` verb to the ``seatopt`` command's subparsers."""
-    from .executor import whole_number
-
-    p = subparsers.add_parser(
-        "fit-pulse", help="identify base and secondary pulses in a crash record (Fig. 1)"
-    )
-    p.add_argument("record", help="CSV record with units in the header, e.g. 'time (ms), a (g)'")
-    p.add_argument("--cfc", type=int, default=60, choices=CFC_CLASSES, help="J211 class")
-    p.add_argument(
-        "--max-secondaries",
-        type=whole_number(0, MAX_SECONDARIES),
-        default=3,
-        help=f"most secondaries tried (0 to {MAX_SECONDARIES})",
-    )
-    p.add_argument("--out", help="write the [pulse] table here (and a PNG beside it)")
-    p.add_argument("--plot", help="PNG path (default: --out with .png)")
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
-    p.set_defaults(func=_cmd_fit_pulse)

@@ -20,7 +20,6 @@ twice, so that the HTML page and the Markdown twin cannot drift apart.
 
 from __future__ import annotations
 
-import argparse
 import base64
 import html
 import io
@@ -28,7 +27,6 @@ import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
@@ -36,7 +34,7 @@ from .problem import SizingProblem, build_sizing, load_sizing
 from .sizing import Sizing, SizingResult, worth_text
 from .units import G0
 
-__all__ = ["Block", "render_html", "render_markdown", "build_report", "register"]
+__all__ = ["Block", "render_html", "render_markdown", "build_report"]
 
 IN = 0.0254
 LBF = 4.4482216152605
@@ -476,16 +474,16 @@ def _gap_blocks(sizing: Sizing, record: dict) -> list[Block]:
 
 
 def _front_blocks(front, png: bytes, limit: dict | None, design: list) -> list[Block]:
-    from .pareto import _display, _split
+    from .pareto import _split, display
 
     spec = front.spec
     unit = {"stroke": "mm", "peak_g": "g", "mass": "kg"}
     swept = _split(spec.swept_name)[0]
     rows = []
     for p in front.points:
-        lim = float(_display(spec.swept_name, p["limit"]))
-        x = "–" if p["x"] is None else f"{float(_display(spec.x, p['x'])):.4g}"
-        y = "–" if p["y"] is None else f"{float(_display(spec.y, p['y'])):.4g}"
+        lim = float(display(spec.swept_name, p["limit"]))
+        x = "–" if p["x"] is None else f"{float(display(spec.x, p['x'])):.4g}"
+        y = "–" if p["y"] is None else f"{float(display(spec.y, p['y'])):.4g}"
         warm = "cold" if p["warm_start_from"] is None else f"from #{p['warm_start_from']}"
         rows.append((str(p["index"]), f"{lim:.4g}", x, y, p["mark"], warm))
     counts = ", ".join(f"{v} {k}" for k, v in front.counts().items())
@@ -582,8 +580,8 @@ def build_report(
         raises :class:`KeyboardInterrupt`.
     """
     from . import pareto
-    from .cli import _solution_plots
     from .executor import Checkpoint, write_atomic
+    from .plots import solution_plots
     from .provenance import provenance, study
 
     problem = load_sizing(path)
@@ -621,13 +619,13 @@ def build_report(
     written = [out / "result.json"]
     write_atomic(written[0], json.dumps(record | {"provenance": prov}, indent=2))
     design = pareto.design_chart_points(problem, sizing, spec)
-    limit = pareto.limit_overlay(sizing, spec, pareto._x_span(front, design))
+    limit = pareto.limit_overlay(sizing, spec, pareto.x_span(front, design))
     fig = pareto.figure(front, limit, design)
     written += pareto.write_outputs(front, out, fig, provenance=prov)
     pulses_png = _pulse_figure(sizing, record)
     write_atomic(out / "pulses.png", pulses_png)
     written.append(out / "pulses.png")
-    figures, tables = _solution_plots(sizing, SizingResult(**record), out)
+    figures, tables = solution_plots(sizing, SizingResult(**record), out)
     histories = [Path(p) for p in figures]
     written += histories + [Path(p) for p in tables]
     title = problem.title or Path(path).stem
@@ -664,38 +662,3 @@ def build_report(
     written += [out / "report.html", out / "README.md"]
     checkpoint.path.unlink(missing_ok=True)  # complete: the JSON files hold every point
     return written
-
-
-def _cmd_report(args: argparse.Namespace) -> int:
-    from .executor import default_out, executor_from_args
-
-    out = Path(args.out or default_out("report", args.problem))
-    try:
-        with executor_from_args(args) as ex:
-            written = build_report(
-                args.problem, out, points=args.points, executor=ex, resume=args.resume
-            )
-    except KeyboardInterrupt:
-        print("interrupted: the points done are kept; rerun with --resume to finish")
-        return 130
-    print(f"wrote {len(written)} files into {out}: " + ", ".join(p.name for p in written))
-    return 0
-
-
-def register(subparsers: Any) -> None:
-    """Add the ``report`` verb to the ``seatopt`` command's subparsers."""
-    from .executor import add_arguments, whole_number
-    from .pareto import MAX_POINTS
-
-    p = subparsers.add_parser(
-        "report", help="an HTML and Markdown engineering report of a sizing problem"
-    )
-    p.add_argument("problem", help="sizing problem (TOML)")
-    p.add_argument("--out", help="the report's folder (default out/report-<problem>)")
-    p.add_argument(
-        "--points",
-        type=whole_number(2, MAX_POINTS),
-        help="points of the Pareto front (default 12)",
-    )
-    add_arguments(p)
-    p.set_defaults(func=_cmd_report)

@@ -31,13 +31,11 @@ file (docs/sweeps.md).
 
 from __future__ import annotations
 
-import argparse
 import csv
 import hashlib
 import io
 import json
 import math
-import sys
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -47,15 +45,7 @@ import numpy as np
 from pydantic import BeforeValidator, Field, ValidationError, model_validator
 
 from . import pulses
-from .executor import (
-    Checkpoint,
-    Executor,
-    _positive_int,
-    add_arguments,
-    executor_from_args,
-    sweep,
-    write_atomic,
-)
+from .executor import Checkpoint, Executor, sweep
 from .problem import ProblemError, _Strict, describe_errors, quantity
 
 __all__ = [
@@ -71,7 +61,7 @@ __all__ = [
     "clopper_pearson",
     "robust_study",
     "histograms",
-    "register",
+    "load_design",
 ]
 
 LB = 0.45359237  # kg per pound (exact)
@@ -749,11 +739,31 @@ def _bins(data: np.ndarray) -> int | np.ndarray:
     return int(np.clip(np.sqrt(data.size), 10, 60))
 
 
-# --------------------------------------------------------------------------- CLI
+# --------------------------------------------------------------------------- the design studied
 
 
-def _load_design(path: str, sizing) -> dict:
-    """The ``design`` of a result.json written by ``seatopt solve --out``."""
+def load_design(path: str | Path, sizing) -> dict[str, dict[str, float]]:
+    """The ``design`` of a result.json written by ``seatopt solve --out``, checked.
+
+    Parameters
+    ----------
+    path : str or Path
+        The result.json file.
+    sizing : seatopt.sizing.Sizing
+        The problem the design is for: the design must give every axis of it a seat its
+        force law accepts.
+
+    Returns
+    -------
+    dict
+        {axis: {parameter: SI value}}.
+
+    Raises
+    ------
+    ProblemError
+        The file cannot be read, is not JSON, or its design does not fit the problem
+        (the message names the file, the key and the rule).
+    """
     p = Path(path)
     try:
         data = json.loads(p.read_text())
@@ -784,152 +794,3 @@ def _load_design(path: str, sizing) -> dict:
         except (ValueError, TypeError) as exc:
             raise ProblemError(f"{p}: design.{axis.name}: {exc}") from None
     return design
-
-
-def _solved_design(sizing, problem) -> dict:
-    from .sizing import solve
-
-    opts = problem.options
-    result = solve(sizing, starts=opts.starts)
-    if not result.design:
-        raise ProblemError(
-            f"{problem.source}: the sizing problem has no solution ({result.status})"
-        )
-    if result.status != "optimal":
-        print(f"seatopt robust: warning: the optimum is {result.status}", file=sys.stderr)
-    return result.design
-
-
-def _cmd_robust(args: argparse.Namespace) -> int:
-    from .problem import build_sizing, load_sizing
-    from .provenance import provenance, run_options, study
-
-    problem = load_sizing(args.problem)
-    sizing = build_sizing(problem)
-    model = robust_model(problem.robust, f"{args.problem}")
-    if args.resume and not args.out:
-        raise SystemExit("seatopt robust: --resume needs --out (the folder of the checkpoint)")
-    design = _load_design(args.design, sizing) if args.design else _solved_design(sizing, problem)
-    out = Path(args.out) if args.out else None
-    if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-    try:
-        executor = executor_from_args(args)
-    except RuntimeError as exc:  # no distributed package, or no scheduler at the address
-        raise SystemExit(f"seatopt robust: {exc}") from None
-    # The sample count is not part of the study: samples are keyed by their index (see
-    # _SampleLines), so a longer or shorter study resumes every sample it shares.
-    options = {k: v for k, v in run_options(args).items() if k != "samples"}
-    fp = study(args.problem, options)
-    with executor as ex:
-        result = robust_study(
-            sizing,
-            design,
-            model,
-            samples=args.samples,
-            seed=args.seed,
-            executor=ex,
-            checkpoint=None if out is None else Checkpoint(out / "robust-checkpoint.jsonl", fp),
-            resume=args.resume,
-        )
-    summary = {
-        "problem": str(args.problem),
-        "title": problem.title,
-        "design_from": args.design or "seatopt solve (the problem's optimum)",
-        **result.summary,
-        "provenance": provenance(args.problem, run_options(args)),
-    }
-    if result.interrupted:
-        print(
-            f"seatopt robust: interrupted after {result.summary['completed']} of "
-            f"{result.summary['samples']} samples"
-            + (f"; continue with --resume --out {out}" if out else ""),
-            file=sys.stderr,
-        )
-        return 130
-    if args.json:
-        print(json.dumps(summary, indent=2))
-    else:
-        _print(problem.title or str(args.problem), summary)
-    if out is not None:
-        written = _write(out, result, sizing, summary)
-        if not args.json:
-            print("\nwrote " + ", ".join(written))
-    return 0
-
-
-def _write(out: Path, result: RobustResult, sizing, summary: dict) -> list[str]:
-    files = {"robust.json": json.dumps(summary, indent=2), "robust-samples.csv": result.csv()}
-    for name, text in files.items():
-        write_atomic(out / name, text)
-    written = [str(out / n) for n in files]
-    for i in range(len(sizing.load_cases)):
-        fig = histograms(result, sizing, i)
-        buf = io.BytesIO()
-        fig.savefig(buf, format="png", dpi=120)
-        path = out / f"robust-{i + 1}.png"
-        write_atomic(path, buf.getvalue())
-        written.append(str(path))
-    return written
-
-
-def _print(title: str, s: dict) -> None:
-    print(f"{title}\n")
-    print(
-        f"  Monte Carlo       {s['completed']} of {s['samples']} samples (seed {s['seed']}), "
-        f"{s['failed']} failed, {s['time_s']:.1f} s"
-    )
-    print(f"  intervals         {s['interval']}")
-    for lc in s["load_cases"]:
-        pk, st = lc["peak_g"], lc["max_stroke_m"]
-        print(f"\n  {lc['name']}")
-        nom = lc["nominal"]
-        print(
-            f"    nominal         peak {nom['peak_g']:.2f} g, stroke "
-            f"{nom['max_stroke_m'] * 1e3:.1f} mm (design pulse, nominal occupant)"
-        )
-        if pk:
-            print(
-                f"    peak            median {pk['median']:.2f} g, 5–95 % "
-                f"{pk['p5']:.2f}–{pk['p95']:.2f} g, max {pk['max']:.2f} g"
-            )
-            print(
-                f"    stroke          median {st['median'] * 1e3:.1f} mm, 5–95 % "
-                f"{st['p5'] * 1e3:.1f}–{st['p95'] * 1e3:.1f} mm, max {st['max'] * 1e3:.1f} mm"
-            )
-        for lim in [*lc["limits"], {"limit": "any limit", "value": None, **lc["any_limit"]}]:
-            value = "" if lim["value"] is None else _limit_text(lim)
-            lo, hi = lim["ci95"]
-            p = lim["probability"]
-            print(
-                f"    {lim['limit'] + value:24s} P(exceed) = {'n/a' if p is None else f'{p:.4f}'}"
-                f"  [{lo:.4f}, {hi:.4f}]  ({lim['exceeded']} samples)"
-            )
-
-
-def _limit_text(lim: dict) -> str:
-    if lim["unit"] == "m":
-        return f" {lim['value'] * 1e3:.0f} mm"
-    return f" {lim['value']:.4g} {lim['unit']}"
-
-
-def register(subparsers: Any) -> None:
-    """Add the ``robust`` verb to the ``seatopt`` command's subparsers."""
-    p = subparsers.add_parser(
-        "robust", help="Monte Carlo: probability of exceeding each limit, uncertain pulse/occupant"
-    )
-    p.add_argument("problem", help="sizing problem (TOML); its [robust] table is the model")
-    p.add_argument(
-        "--samples",
-        type=_positive_int,
-        default=None,
-        help="number of samples (default: [robust] or 1000)",
-    )
-    p.add_argument("--seed", type=int, default=None, help="random seed (default: [robust] or 1)")
-    p.add_argument(
-        "--design", help="result.json of seatopt solve --out (default: solve the problem)"
-    )
-    p.add_argument("--out", help="folder for robust.json, robust-samples.csv, charts, checkpoint")
-    p.add_argument("--json", action="store_true", help="print the summary as JSON")
-    add_arguments(p)
-    p.set_defaults(func=_cmd_robust)

@@ -1,13 +1,12 @@
 """Brute-force optima of sizing problems, by the exact simulator alone.
 
-The reference against which the optimiser's answers are judged (issue 4: "within 1 % of a
-dense brute-force grid search over the same design space, the grid evaluated by the exact
-simulator").  Nothing here uses :mod:`seatopt.solve`'s internals: a design's force law is
-built from :mod:`seatopt.seats` with the grid's values, every load case is run by
-:func:`seatopt.simulate.simulate`, and a design is feasible when the exact figures meet the
-axis's limits (stroke, peak tolerance, no break, no bottoming).  Only the problem's
-description is read from the :class:`seatopt.solve.Sizing` (its axes, load cases, occupant
-and mass model are data).
+The reference against which the optimiser's answers are judged: a dense search of the same
+design space, every design evaluated by the exact simulator.  Nothing here uses
+:mod:`seatopt.solve`'s internals: a design's force law is built from :mod:`seatopt.seats`
+with the grid's values, every load case is run by :func:`seatopt.simulate.simulate`, and a
+design is feasible when the exact figures meet the axis's limits (stroke, peak tolerance,
+no break, no bottoming).  Only the problem's description is read from the
+:class:`seatopt.solve.Sizing` (its axes, load cases, occupant and mass model are data).
 
 Search.  Every axis of the shipped problems has one *force* parameter (strength, crush force,
 preload) and at most one other (natural frequency, absorber stroke, soft frequency).

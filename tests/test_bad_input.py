@@ -287,6 +287,8 @@ CLI_CASES.update({
     "robust --seed x": (f"robust {SIZING_P} --seed x", ["--seed", "'x'"]),
     "charts --out is a file": ("charts --out {tmp}/afile", ["--out", "is a file"]),
     "--dask local:0": (f"robust {SIZING_P} --dask local:0", ["--dask local:0", "1 to"]),
+    "bound without --stroke or --peak": (f"bound {PLAIN_P}", ["--stroke", "--peak"]),
+    "robust --resume without --out": (f"robust {SIZING_P} --resume", ["--resume", "--out"]),
 })  # fmt: skip
 
 PLAIN = """
@@ -345,12 +347,12 @@ def test_a_bad_command_exits_2_with_one_clear_line(tmp_path, capsys, line, fragm
 def test_a_fault_of_seatopt_exits_1_asking_for_a_report(capsys, monkeypatch):
     """A fault that is not the user's (here an arbitrary RuntimeError inside the verb):
     exit 1, one line asking for a report, the traceback only under --debug."""
-    import seatopt.cli as cli
+    from seatopt.cli import pulses as pulses_verb
 
     def broken(args):
         raise RuntimeError("a fault inside the verb")
 
-    monkeypatch.setattr(cli, "_cmd_pulses", broken)
+    monkeypatch.setattr(pulses_verb, "run", broken)
     code, err = _run_cli(["pulses"], capsys)
     assert code == 1 and "please report" in err and "a fault inside the verb" in err
     assert "Traceback" not in err

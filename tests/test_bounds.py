@@ -23,6 +23,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from seatopt import bounds, pulses, seats
+from seatopt.cli import bound as bound_verb
 from seatopt.simulate import simulate
 
 REL = 1e-4
@@ -148,7 +149,7 @@ def test_bad_input():
 def test_cli(capsys):
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers()
-    bounds.register(sub)
+    bound_verb.register(sub)
     args = ap.parse_args(
         ["bound", "problems/transport-80.toml", "--stroke", "12 in", "--peak", "20 g"]
         + ["--dt", "1 ms", "--json"]
@@ -166,7 +167,7 @@ def test_cli_on_a_sizing_problem_bounds_every_load_case_at_its_axis_limits(capsy
     and the shipped transport 80 ft/s optimum, 16.2346 g with 1 ft, lies above its bound."""
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers()
-    bounds.register(sub)
+    bound_verb.register(sub)
     args = ap.parse_args(["bound", "problems/min-mass-three-axis.toml", "--dt", "1 ms", "--json"])
     code = args.func(args)
     out = json.loads(capsys.readouterr().out)

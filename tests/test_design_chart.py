@@ -10,6 +10,7 @@ import pytest
 
 from seatopt import design_chart as dc
 from seatopt import formulas
+from seatopt.cli import design_chart as design_chart_verb
 
 ROOT = Path(__file__).resolve().parents[1]
 G = 32 * 0.3048
@@ -132,7 +133,7 @@ def test_exact_plastic_energy_exceeds_eq8b(exact):
 def test_outputs_and_cli(tmp_path, capsys):
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers()
-    dc.register(sub)
+    design_chart_verb.register(sub)
     cfg = tmp_path / "c.toml"
     cfg.write_text(
         'g = "32 ft/s^2"\n[primary]\npeak = "18 g"\nrise = "0.06 s"\nduration = "0.2 s"\n'
@@ -150,7 +151,7 @@ def test_outputs_and_cli(tmp_path, capsys):
 
 def test_cli_reports_bad_file(tmp_path, capsys):
     ap = argparse.ArgumentParser()
-    dc.register(ap.add_subparsers())
+    design_chart_verb.register(ap.add_subparsers())
     bad = tmp_path / "bad.toml"
     bad.write_text("[primary]\npeak = 3\n")
     args = ap.parse_args(["design-chart", str(bad)])

@@ -22,13 +22,12 @@ from pathlib import Path
 import pytest
 
 from seatopt import executor as ex_mod
+from seatopt.cli.options import add_arguments, executor_from_args
 from seatopt.executor import (
     Checkpoint,
     CheckpointError,
     Executor,
     Progress,
-    add_arguments,
-    executor_from_args,
     sweep,
     write_atomic,
 )

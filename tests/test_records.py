@@ -17,6 +17,7 @@ import pytest
 from conftest import G_STD
 
 from seatopt import problem, pulses, records
+from seatopt.cli import fit_pulse as fit_pulse_verb
 
 
 @pytest.mark.parametrize(
@@ -145,7 +146,7 @@ def test_cli_writes_a_usable_pulse(tmp_path, write_csv):
     csv = write_csv("time (ms), deceleration (g)\n" + rows + "\n", "record.csv")
     ap = argparse.ArgumentParser()
     sub = ap.add_subparsers()
-    records.register(sub)
+    fit_pulse_verb.register(sub)
     out = tmp_path / "pulse.toml"
     args = ap.parse_args(["fit-pulse", str(csv), "--cfc", "60", "--out", str(out)])
     assert args.func(args) == 0

@@ -379,20 +379,19 @@ def test_bad_design_file(tmp_path, capsys, content, message):
     assert message in capsys.readouterr().err
 
 
-def test_unreachable_dask_scheduler(tmp_path, monkeypatch):
-    """A scheduler that cannot be reached is a one-line error, not a traceback."""
+def test_unreachable_dask_scheduler(tmp_path, monkeypatch, capsys):
+    """A scheduler that cannot be reached is a one-line error naming the flag (exit 2),
+    not a traceback."""
     pytest.importorskip("distributed")
     import seatopt.executor as executor
 
     monkeypatch.setattr(executor, "_DASK_TIMEOUT", 1.0)
     argv = ["robust", PROBLEM, "--dask", "tcp://127.0.0.1:9"]  # discard port: nobody listens
-    with pytest.raises(SystemExit, match="cannot reach the Dask scheduler at 'tcp://127.0.0.1:9'"):
-        main([*argv, "--design", str(_write_design(tmp_path))])
-
-
-def test_resume_needs_an_output_folder(tmp_path):
-    with pytest.raises(SystemExit, match="--resume needs --out"):
-        main(["robust", PROBLEM, "--resume", "--design", str(_write_design(tmp_path))])
+    assert main([*argv, "--design", str(_write_design(tmp_path))]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "Traceback" not in err[0]
+    assert "--dask" in err[0]
+    assert "cannot reach the Dask scheduler at 'tcp://127.0.0.1:9'" in err[0]
 
 
 def test_failing_samples_are_counted_not_fatal(sizing, monkeypatch):

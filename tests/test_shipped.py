@@ -1,7 +1,6 @@
 """Every shipped sizing problem (problems/min-*.toml) is a regression case with its optimum
-pinned, and the optimiser's answer is held to a brute-force search (issue 4: "within 1 % of
-a dense brute-force grid search over the same design space, the grid evaluated by the exact
-simulator").
+pinned, and the optimiser's answer is held to a brute-force search of the same design space
+by the exact simulator alone.
 
 The pinned optima are brute-force figures: :func:`bruteforce.brute_force` (exact simulations
 only, no part of seatopt.solve) run on each file as shipped; docs/shipped-problems.md lists
@@ -12,11 +11,11 @@ preset or simulator) fails too.
 Tolerances:
 
 - the optimiser's verified objective at most 0.1 % above the brute-force optimum (the
-  margin of the claim ``optimal``; the issue's rule was 1 %, and every shipped answer lies
-  within 3e-4), and not below it by more than 1e-4 relative: the brute force resolves its
-  optimum to about 5e-5 (bisection of the force to 1e-5 of its range, Brent searches around
-  the best local minima of its grid), and a verified answer further below would be a design
-  the exact simulator rejects at a secondary timing the solver did not check;
+  margin of the claim ``optimal``), and not below it by more than 1e-4 relative: the brute
+  force resolves its optimum to about 5e-5 (bisection of the force to 1e-5 of its range,
+  Brent searches around the best local minima of its grid), and a verified answer further
+  below would be a design the exact simulator rejects at a secondary timing the solver did
+  not check;
 - the recomputed brute-force optimum equal to the pinned one within 1e-4 relative (the same
   computation; the margin covers integrator round-off);
 - the optimiser's objective within 0.1 % of the pinned optimum (the same rule, for the
@@ -78,8 +77,8 @@ PINNED: dict[str, Pinned] = {
     "min-mass-three-axis.toml": Pinned(8.535496, {"fine_step": 0.05 * G * M}),
 }
 
-# Solver failures still open at the hand-over (xfail strict: each must start passing, and
-# then this entry goes, once the solver is fixed).
+# Known solver failures (xfail strict: an entry whose problem starts passing fails, and then
+# goes).
 SOLVER_FAILURES: dict[str, str] = {}
 
 

@@ -1,0 +1,160 @@
+"""The package's import structure, read from its source with :mod:`ast` (nothing is imported):
+no import cycle among seatopt's modules, and the command line kept in :mod:`seatopt.cli`,
+the only package that imports argparse and the one no other module imports.
+
+Every import counts, at module level or inside a function (a function-level import still
+ties the two modules together: it only defers the cycle to the first call).
+"""
+
+from __future__ import annotations
+
+import ast
+import functools
+from collections.abc import Iterator
+from dataclasses import dataclass
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGE = "seatopt"
+CLI = f"{PACKAGE}.cli"
+
+
+@dataclass(frozen=True)
+class Import:
+    """One imported name, resolved: the module it reaches and where it is written."""
+
+    importer: str
+    target: str
+    line: int
+
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(ROOT).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+@functools.cache
+def _sources() -> dict[str, Path]:
+    """Every module of the package by its dotted name (a package by its ``__init__``)."""
+    files = sorted((ROOT / PACKAGE).rglob("*.py"))
+    return {_module_name(p): p for p in files if "__pycache__" not in p.parts}
+
+
+def _resolve(name: str, modules: set[str]) -> str:
+    """The module a dotted name reaches: itself, or its longest prefix that is one of ours
+    (``seatopt.sizing.solve`` is the function ``solve`` of ``seatopt.sizing``); a name
+    outside the package is returned as written."""
+    probe = name
+    while probe:
+        if probe in modules:
+            return probe
+        probe = probe.rpartition(".")[0]
+    return name
+
+
+def _imports(module: str, path: Path, modules: set[str]) -> Iterator[Import]:
+    tree = ast.parse(path.read_text(encoding="utf-8"), filename=str(path))
+    package = module if path.name == "__init__.py" else module.rpartition(".")[0]
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                yield Import(module, _resolve(alias.name, modules), node.lineno)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package
+                for _ in range(node.level - 1):
+                    base = base.rpartition(".")[0]
+                source = f"{base}.{node.module}" if node.module else base
+            else:
+                source = node.module or ""
+            for alias in node.names:
+                # ``from a import b`` reaches the module a.b if there is one, else a itself.
+                yield Import(module, _resolve(f"{source}.{alias.name}", modules), node.lineno)
+
+
+@functools.cache
+def _all_imports() -> tuple[Import, ...]:
+    sources = _sources()
+    modules = set(sources)
+    return tuple(imp for name, path in sources.items() for imp in _imports(name, path, modules))
+
+
+def _graph(imports: tuple[Import, ...]) -> dict[str, set[str]]:
+    modules = set(_sources())
+    graph: dict[str, set[str]] = {m: set() for m in modules}
+    for imp in imports:
+        if imp.target in modules and imp.target != imp.importer:
+            graph[imp.importer].add(imp.target)
+    return graph
+
+
+def _cycle(graph: dict[str, set[str]]) -> list[str] | None:
+    """One cycle of the graph as a chain of modules (the first repeated at the end), or
+    None if there is none: depth-first search, a cycle being an edge back onto the path."""
+    done: set[str] = set()
+    for root in sorted(graph):
+        if root in done:
+            continue
+        path: list[str] = [root]
+        on_path = {root}
+        stack = [iter(sorted(graph[root]))]
+        while stack:
+            nxt = next(stack[-1], None)
+            if nxt is None:
+                stack.pop()
+                done.add(path[-1])
+                on_path.discard(path.pop())
+            elif nxt in on_path:
+                return path[path.index(nxt) :] + [nxt]
+            elif nxt not in done:
+                path.append(nxt)
+                on_path.add(nxt)
+                stack.append(iter(sorted(graph[nxt])))
+    return None
+
+
+def _outside_cli(imp: Import) -> bool:
+    return imp.importer != CLI and not imp.importer.startswith(f"{CLI}.")
+
+
+def _where(imp: Import) -> str:
+    return f"{_sources()[imp.importer].relative_to(ROOT)}:{imp.line}"
+
+
+def test_the_walk_resolves_every_form_of_import():
+    """The resolution itself, on the forms the package uses, so that a graph without a
+    cycle is not merely a graph without edges."""
+    graph = _graph(_all_imports())
+    assert "seatopt.formulas" in graph["seatopt"]  # from . import formulas (in __init__)
+    assert "seatopt.pulses" in graph["seatopt.formulas"]  # from .pulses import Pulse
+    assert "seatopt.bounds" in graph["seatopt.sizing.certify"]  # from ..bounds import …
+    assert "seatopt.sizing" in graph["seatopt.pareto"]  # from .sizing import solve
+    assert "seatopt.sizing.exact" in graph["seatopt.plots"]  # inside a function
+    assert "seatopt" in graph["seatopt.provenance"]  # from . import __version__
+    assert "seatopt.cli.options" in graph["seatopt.cli.bound"]
+    assert _cycle({"a": {"b"}, "b": {"c"}, "c": {"a"}}) == ["a", "b", "c", "a"]
+    assert _cycle({"a": {"b"}, "b": set(), "c": {"b"}}) is None
+
+
+def test_no_import_cycle_among_the_modules():
+    graph = _graph(_all_imports())
+    cycle = _cycle(graph)
+    assert cycle is None, "import cycle: " + " -> ".join(cycle)
+
+
+def test_only_the_command_line_imports_argparse():
+    found = [
+        _where(imp)
+        for imp in _all_imports()
+        if _outside_cli(imp) and (imp.target == "argparse" or imp.target.startswith("argparse."))
+    ]
+    assert not found, "argparse imported outside seatopt/cli/: " + ", ".join(found)
+
+
+def test_nothing_below_the_command_line_imports_it():
+    found = [
+        f"{_where(imp)} ({imp.target})"
+        for imp in _all_imports()
+        if _outside_cli(imp) and (imp.target == CLI or imp.target.startswith(f"{CLI}."))
+    ]
+    assert not found, "seatopt.cli imported outside seatopt/cli/: " + ", ".join(found)
