@@ -42,8 +42,6 @@ from typing import Any, Literal
 
 import numpy as np
 from pydantic import (
-    BaseModel,
-    ConfigDict,
     Field,
     ValidationError,
     model_validator,
@@ -52,17 +50,18 @@ from scipy import signal
 from scipy.optimize import minimize_scalar
 
 from . import formulas, pulses, seats
-from .executor import save_figure
-from .problem import (
+from .fileformat import (
     Accel,
     ForceOrG,
     Frequency,
     Mass,
     ProblemError,
+    Strict,
     Time,
     describe_errors,
     read_toml,
 )
+from .files import save_figure
 from .simulate import simulate
 from .units import G0, UnitError, parse
 
@@ -180,17 +179,13 @@ class TableFamily(StrengthFamily):
 # --------------------------------------------------------------------------- config
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class Occupant(_Strict):
+class Occupant(Strict):
     """The occupant's mass (default 200 lb, the report's passenger)."""
 
     mass: Mass = Field(default=90.718474, gt=0)
 
 
-class Primary(_Strict):
+class Primary(Strict):
     """The base pulse (Fig. 10): rise τ, dwell, decay = rise; ``duration`` or ``dwell``."""
 
     peak: Accel = Field(gt=0)
@@ -215,14 +210,14 @@ class Primary(_Strict):
         return self.dwell if self.dwell is not None else self.duration - 2.0 * self.rise
 
 
-class Secondary(_Strict):
+class Secondary(Strict):
     """The secondary half-sine pulse (Fig. 10)."""
 
     peak: Accel = Field(gt=0)
     duration: Time = Field(gt=0)
 
 
-class Frequencies(_Strict):
+class Frequencies(Strict):
     """The seat natural frequencies of the chart: ``count`` values from ``min`` to ``max``."""
 
     min: Frequency = Field(gt=0)
@@ -237,7 +232,7 @@ class Frequencies(_Strict):
         return self
 
 
-class Family(_Strict):
+class Family(Strict):
     """The strength–frequency family: ``power`` (F_d = strength·(f/frequency)^exponent)
     or ``table`` (``points`` = [[f_n, strength], ...], interpolated)."""
 
@@ -267,7 +262,7 @@ class Family(_Strict):
         return self
 
 
-class Exact(_Strict):
+class Exact(Strict):
     """The exact time-domain comparison (simulations)."""
 
     enabled: bool = True
@@ -276,7 +271,7 @@ class Exact(_Strict):
     grid_step: Time = Field(default=5e-4, gt=0)
 
 
-class DesignConfig(_Strict):
+class DesignConfig(Strict):
     """A validated design-chart problem."""
 
     title: str = ""

@@ -12,8 +12,8 @@ Pareto front, a parameter grid) and keeps what it has:
 - :class:`Checkpoint` appends one JSON line per finished point (flushed and fsynced), so
   that Ctrl-C or a crash loses at most the points being computed; ``resume=True`` skips the
   points it holds.
-- :func:`write_atomic` writes result files through a temporary file in the same folder and
-  :func:`os.replace`, so an interrupted run leaves either the old file or the new one.
+- results are written with :func:`seatopt.files.write_atomic`, so an interrupted run
+  leaves either the old file or the new one.
 
 Example
 -------
@@ -31,7 +31,6 @@ import os
 import re
 import signal
 import sys
-import tempfile
 import threading
 import time
 import traceback
@@ -40,8 +39,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
+from .files import write_atomic
+
 __all__ = [
-    "write_atomic",
     "Progress",
     "Checkpoint",
     "CheckpointError",
@@ -50,70 +50,6 @@ __all__ = [
     "sweep",
     "MAX_WORKERS",
 ]
-
-
-# --------------------------------------------------------------------------- atomic files
-
-
-def _umask() -> int:
-    # os.umask can only be read by setting it; done once, at import, before any threads.
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
-
-
-_FILE_MODE = 0o666 & ~_umask()
-
-
-def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
-    """Write ``data`` to ``path`` so that the file is never seen half-written.
-
-    The data go to a temporary file in the same folder (same file system), which is flushed,
-    fsynced and then renamed over ``path`` with :func:`os.replace` (atomic on POSIX and
-    Windows).  If anything fails, the temporary file is removed and ``path`` keeps its old
-    content.  Text is written as UTF-8.
-
-    Parameters
-    ----------
-    path : str or path-like
-        The file to write; its folder must exist.
-    data : str or bytes
-        The whole new content.
-    """
-    path = Path(path)
-    payload = data.encode("utf-8") if isinstance(data, str) else bytes(data)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(payload)
-            f.flush()
-            os.fsync(f.fileno())
-        # mkstemp creates the file 0600; give it the mode a plain open() would have.
-        os.chmod(tmp, _FILE_MODE)
-        os.replace(tmp, path)
-    except BaseException:
-        with _suppress_os_error():
-            os.unlink(tmp)
-        raise
-
-
-def save_figure(fig, path: str | os.PathLike, dpi: int = 120) -> None:
-    """Write a matplotlib figure atomically (see :func:`write_atomic`), in the format its
-    suffix names (png, svg, pdf)."""
-    import io
-
-    path = Path(path)
-    buf = io.BytesIO()
-    fig.savefig(buf, format=path.suffix.lstrip(".") or "png", dpi=dpi)
-    write_atomic(path, buf.getvalue())
-
-
-class _suppress_os_error:
-    def __enter__(self):
-        return self
-
-    def __exit__(self, kind, exc, tb):
-        return kind is not None and issubclass(kind, OSError)
 
 
 # --------------------------------------------------------------------------- progress

@@ -33,7 +33,7 @@ from scipy.optimize import brentq, minimize_scalar  # noqa: E402
 
 from . import design_chart as dc  # noqa: E402
 from . import formulas, pulses, seats  # noqa: E402
-from .executor import save_figure  # noqa: E402
+from .files import save_figure  # noqa: E402
 from .simulate import simulate  # noqa: E402
 from .units import G_REPORT  # noqa: E402
 

@@ -1261,7 +1261,7 @@ def write_outputs(
 ) -> list[Path]:
     """Write ``<stem>.json`` (points with designs), ``<stem>.csv`` and ``<stem>.png``
     atomically into ``out``; returns the paths written."""
-    from .executor import write_atomic
+    from .files import write_atomic
 
     out.mkdir(parents=True, exist_ok=True)
     paths = [out / f"{stem}.json", out / f"{stem}.csv"]

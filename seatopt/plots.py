@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
-from .executor import save_figure, write_atomic  # noqa: E402
+from .files import save_figure, write_atomic  # noqa: E402
 from .pulses import Pulse  # noqa: E402
 from .simulate import Trajectory, simulate  # noqa: E402
 

@@ -13,23 +13,34 @@ The format is documented key by key in ``docs/problem-format.md``.
 from __future__ import annotations
 
 import math
-import tomllib
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
 from pydantic import (
-    BaseModel,
-    BeforeValidator,
-    ConfigDict,
     Field,
     ValidationError,
-    ValidationInfo,
     field_validator,
 )
 
 from . import pulses, seats
+from .fileformat import (
+    Accel,
+    ForceOrG,
+    Frequency,
+    Length,
+    Mass,
+    ProblemError,
+    Stiffness,
+    Strict,
+    Time,
+    Velocity,
+    describe_errors,
+    force_or_g,
+    quantity,
+    read_toml,
+)
 from .plausible import check_mass, check_pulse
-from .units import G0, UnitError, parse
+from .units import G0, parse
 
 __all__ = [
     "ProblemError",
@@ -45,60 +56,7 @@ __all__ = [
 ]
 
 
-class ProblemError(ValueError):
-    """A problem file that cannot be used; the message names the file, the key and the rule."""
-
-
-def quantity(dimension: str):
-    """A pydantic validator reading a number (SI) or a string with units of ``dimension``.
-
-    An acceleration in g uses the validation context's ``g`` (default 9.80665 m/s²), so a
-    file read for strict reproduction of the report can ask for 32 ft/s².
-    """
-
-    def check(value: Any, info: ValidationInfo) -> float:
-        g = (info.context or {}).get("g", G0)
-        try:
-            return parse(value, dimension, g=g)
-        except UnitError as exc:
-            raise ValueError(str(exc).split(": ", 1)[-1]) from None
-
-    return BeforeValidator(check)
-
-
-def force_or_g(value: Any, info: ValidationInfo | None) -> tuple[str, float]:
-    """A force, or an acceleration in g to be multiplied by the occupant mass later."""
-    g = ((info.context if info is not None else None) or {}).get("g", G0)
-    if isinstance(value, int | float) and not isinstance(value, bool):
-        return ("force", float(value))
-    if isinstance(value, str):
-        for dim in ("force", "acceleration"):
-            try:
-                return (dim, parse(value, dim, g=g))
-            except UnitError:
-                pass
-        raise ValueError(
-            f"{value!r} is neither a force (N, lbf) nor an acceleration (g, m/s**2, "
-            "times the occupant mass)"
-        )
-    raise ValueError(f"expected a force or an acceleration, got {value!r}")
-
-
-Length = Annotated[float, quantity("length")]
-Time = Annotated[float, quantity("time")]
-Mass = Annotated[float, quantity("mass")]
-Velocity = Annotated[float, quantity("velocity")]
-Accel = Annotated[float, quantity("acceleration")]
-Frequency = Annotated[float, quantity("frequency")]
-Stiffness = Annotated[float, quantity("stiffness")]
-ForceOrG = Annotated[tuple[str, float], BeforeValidator(force_or_g)]
-
-
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class Occupant(_Strict):
+class Occupant(Strict):
     """The occupant: mass (default 200 lb, the report's passenger) and weight on/off."""
 
     mass: Mass = Field(default=90.718474, gt=0)
@@ -111,7 +69,7 @@ class Occupant(_Strict):
         return value
 
 
-class Seat(_Strict):
+class Seat(Strict):
     """A seat force law and its parameters (see :mod:`seatopt.seats`)."""
 
     law: Literal["elastic", "elastic-plastic", "duplex", "crushable"]
@@ -130,13 +88,13 @@ class Seat(_Strict):
     damping_ratio: float = Field(default=0.0, ge=0, lt=1)
 
 
-class Secondary(_Strict):
+class Secondary(Strict):
     peak: Accel = Field(gt=0)
     duration: Time = Field(gt=0)
     start: Time = Field(default=0.0, ge=0)
 
 
-class PulseSpec(_Strict):
+class PulseSpec(Strict):
     """A pulse: a preset (Table I, 14 CFR x.562), a shape, or a measured record (CSV)."""
 
     kind: Literal["table_i", "cfr_562", "half_sine", "trapezoid", "triangle", "csv"]
@@ -161,7 +119,7 @@ class PulseSpec(_Strict):
     secondary: tuple[Secondary, ...] = ()
 
 
-class Problem(_Strict):
+class Problem(Strict):
     """A validated problem: what seat, which occupant, which pulse."""
 
     title: str = ""
@@ -203,47 +161,6 @@ def _load(path: str | Path, model, build):
     except (ValueError, TypeError) as exc:
         raise ProblemError(f"{path}: {exc}") from None
     return problem
-
-
-def describe_errors(
-    source, exc: ValidationError, doc: str = "docs/problem-format.md", data: Any = None
-) -> str:
-    """One line per validation error: file, dotted key, rule and the value as written in
-    ``data`` (the file's content, if given; else as validated), unknown keys pointing to
-    ``doc``.
-
-    A container's own error that only echoes its items' (pydantic reports a tuple with
-    a bad item as too short too) is left out: the item's error says what is wrong."""
-    errors = exc.errors()
-    locs = [tuple(e["loc"]) for e in errors]
-    lines = []
-    for err, loc in zip(errors, locs, strict=True):
-        if err["type"] == "too_short" and any(o[: len(loc)] == loc and o != loc for o in locs):
-            continue
-        key = ".".join(str(p) for p in loc) or "(top level)"
-        msg = err["msg"].removeprefix("Value error, ")
-        if err["type"] == "extra_forbidden":
-            msg = f"unknown key (see {doc})"
-        elif _shown(value := _written(data, loc, err.get("input")), msg):
-            msg = f"{msg} (got {value!r})"
-        lines.append(f"{source}: {key}: {msg}")
-    return "\n".join(lines)
-
-
-def _written(data: Any, loc: tuple, default: Any) -> Any:
-    """The value at ``loc`` in the file's content, or ``default`` where it is not there."""
-    for part in loc:
-        try:
-            data = data[part]
-        except (KeyError, IndexError, TypeError):
-            return default
-    return data
-
-
-def _shown(value: Any, msg: str) -> bool:
-    """Whether to quote a scalar input after a message that does not quote it already."""
-    scalar = isinstance(value, str | int | float) and not isinstance(value, bool)
-    return scalar and repr(value) not in msg
 
 
 def _force(value: tuple[str, float] | None, mass: float, key: str) -> float:
@@ -392,7 +309,7 @@ _DEFAULT_STROKE = {"longitudinal": 0.3048, "lateral": 0.3048, "vertical": 0.2032
 _DEFAULT_PEAK_G = {"vertical": 20.0}
 
 
-class FamilySpec(_Strict):
+class FamilySpec(Strict):
     """A strength–frequency family from static tests: a CSV (``natural frequency (Hz),
     strength (lbf)`` columns, path relative to the problem file) or the two lists."""
 
@@ -401,7 +318,7 @@ class FamilySpec(_Strict):
     strength: list[Any] | None = None
 
 
-class AxisSpec(_Strict):
+class AxisSpec(Strict):
     """One axis of a sizing problem: a force-law family, its parameters (fixed values or
     ``{min, max, initial}`` design variables) and the axis's limits."""
 
@@ -424,7 +341,7 @@ class AxisSpec(_Strict):
     family: FamilySpec | None = None
 
 
-class LoadCaseSpec(_Strict):
+class LoadCaseSpec(Strict):
     """A pulse on one axis; ``secondary = "worst"`` lets its secondary pulse start anywhere."""
 
     name: str
@@ -434,7 +351,7 @@ class LoadCaseSpec(_Strict):
     weight: bool | None = None
 
 
-class MassModelSpec(_Strict):
+class MassModelSpec(Strict):
     """Seat mass = base + per_strength·F_d + capacity/specific_energy + per_stiffness·k."""
 
     base: Mass = Field(default=0.0, ge=0)
@@ -443,19 +360,19 @@ class MassModelSpec(_Strict):
     per_stiffness: Annotated[float, quantity("mass_per_stiffness")] = Field(default=0.0, ge=0)
 
 
-class ObjectiveSpec(_Strict):
+class ObjectiveSpec(Strict):
     minimize: Literal["peak_g", "mass"] = "peak_g"
     mass_model: MassModelSpec = MassModelSpec()
 
 
-class OptionsSpec(_Strict):
+class OptionsSpec(Strict):
     method: Literal["collocation", "shooting"] = "collocation"
     intervals: int = Field(default=60, ge=10, le=2000)
     starts: int = Field(default=3, ge=1, le=50)
     polish: bool = False
 
 
-class SizingProblem(_Strict):
+class SizingProblem(Strict):
     """A validated sizing problem (see docs/problem-format.md)."""
 
     title: str = ""
@@ -480,24 +397,6 @@ def load_sizing(path: str | Path) -> SizingProblem:
 def is_sizing(path: str | Path) -> bool:
     """Whether a problem file is a sizing problem (it has ``[axes]``)."""
     return "axes" in read_toml(Path(path))
-
-
-def read_toml(path: Path) -> dict:
-    """A TOML file's content; a :class:`ProblemError` naming the file if it cannot be read,
-    is not UTF-8, is not TOML or nests too deeply."""
-    try:
-        return tomllib.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise ProblemError(f"{path}: cannot read the file ({exc.strerror})") from None
-    except UnicodeDecodeError as exc:
-        raise ProblemError(
-            f"{path}: not UTF-8 text (byte {exc.object[exc.start]:#04x} at offset {exc.start}); "
-            "a problem file is TOML, which is UTF-8"
-        ) from None
-    except tomllib.TOMLDecodeError as exc:
-        raise ProblemError(f"{path}: not valid TOML: {exc}") from None
-    except RecursionError:
-        raise ProblemError(f"{path}: nested too deeply to read as TOML") from None
 
 
 def _param(value: Any, key: str, where: str, mass: float):

@@ -580,7 +580,8 @@ def build_report(
         raises :class:`KeyboardInterrupt`.
     """
     from . import pareto
-    from .executor import Checkpoint, write_atomic
+    from .executor import Checkpoint
+    from .files import write_atomic
     from .plots import solution_plots
     from .provenance import provenance, study
 

@@ -46,7 +46,7 @@ from pydantic import BeforeValidator, Field, ValidationError, model_validator
 
 from . import pulses
 from .executor import Checkpoint, Executor, sweep
-from .problem import ProblemError, _Strict, describe_errors, quantity
+from .fileformat import ProblemError, Strict, describe_errors, quantity
 
 __all__ = [
     "HYBRID_III_5TH_FEMALE",
@@ -85,7 +85,7 @@ def _number_or_range(value: Any) -> Any:
     return value
 
 
-class Range(_Strict):
+class Range(Strict):
     """A scale factor, uniform on [min, max] (equal ends: fixed)."""
 
     min: float = Field(gt=0)
@@ -106,7 +106,7 @@ Factor = Annotated[Range, BeforeValidator(_number_or_range)]
 Mass = Annotated[float, quantity("mass")]
 
 
-class MassSpec(_Strict):
+class MassSpec(Strict):
     """Occupant mass between its 5th and 95th percentiles ``p5`` and ``p95``.
 
     ``distribution = "uniform"``: uniform on [p5, p95] (the default: every occupant of the
@@ -139,7 +139,7 @@ class MassSpec(_Strict):
         return np.exp(mu + sigma * ndtri(0.05 + 0.9 * np.asarray(u)))
 
 
-class RobustModel(_Strict):
+class RobustModel(Strict):
     """The uncertainty model (the ``[robust]`` table; see docs/sweeps.md for the defaults'
     reasons).  Factors are numbers (fixed) or ``{min, max}`` (uniform)."""
 
@@ -152,7 +152,7 @@ class RobustModel(_Strict):
     seed: int = Field(default=1, ge=0)
 
 
-class _RobustFile(_Strict):
+class _RobustFile(Strict):
     robust: RobustModel = RobustModel()
 
 

@@ -22,6 +22,7 @@ from pathlib import Path
 import pytest
 
 from seatopt import executor as ex_mod
+from seatopt import files
 from seatopt.cli.options import add_arguments, executor_from_args
 from seatopt.executor import (
     Checkpoint,
@@ -29,8 +30,8 @@ from seatopt.executor import (
     Executor,
     Progress,
     sweep,
-    write_atomic,
 )
+from seatopt.files import write_atomic
 
 ITEMS = [0, 1, 4, 9, 16, -1, 25, 36]  # -1: math.sqrt raises ValueError
 
@@ -303,7 +304,7 @@ def test_write_atomic_keeps_the_old_file_when_the_write_fails(tmp_path, monkeypa
     def fail(*args, **kwargs):
         raise OSError(28, "No space left on device")
 
-    monkeypatch.setattr(ex_mod.os, where, fail)
+    monkeypatch.setattr(files.os, where, fail)
     with pytest.raises(OSError, match="No space left"):
         write_atomic(path, "new content " * 1000)
     monkeypatch.undo()

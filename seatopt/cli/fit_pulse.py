@@ -9,7 +9,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ..executor import save_figure, write_atomic
+from ..files import save_figure, write_atomic
 from ..records import CFC_CLASSES, MAX_SECONDARIES, fit_pulse, plot_fit
 from ..units import G0
 from .options import add_verb, whole_number

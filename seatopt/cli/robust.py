@@ -10,7 +10,8 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from ..executor import Checkpoint, write_atomic
+from ..executor import Checkpoint
+from ..files import write_atomic
 from ..problem import ProblemError, SizingProblem, build_sizing, load_sizing
 from ..provenance import provenance, run_options, study
 from ..robust import RobustResult, histograms, load_design, robust_model, robust_study

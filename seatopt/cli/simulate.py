@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 from typing import Any
 
-from ..executor import save_figure, write_atomic
+from ..files import save_figure, write_atomic
 from ..problem import build_pulse, build_seat, load
 from ..provenance import provenance, run_options
 from ..simulate import Trajectory, simulate

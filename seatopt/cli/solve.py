@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from ..executor import write_atomic
+from ..files import write_atomic
 from ..problem import build_sizing, load_sizing
 from ..provenance import provenance, run_options
 from ..results import result_json
