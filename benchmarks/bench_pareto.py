@@ -5,7 +5,7 @@ faster with 2 workers than with 1, measured in the same run.  The problem is the
 least-peak problem (Table I transport 80 ft/s, elastic–plastic seat), the front peak g
 against stroke, 30 stroke limits over the default range (0.5 to 1.5 times its 1 ft).
 The default front warm-starts each point from a neighbour and then checks it from cold
-(:mod:`seatopt.pareto`).  Also measured, with 2 workers: the same front without the cold
+(:mod:`seatopt.studies.pareto`).  Also measured, with 2 workers: the same front without the cold
 checks (``check=False``), and with every point solved cold once (no warm starts); and how
 the fronts differ point by point (peak g at the same stroke limit: the largest absolute
 difference, and the signed extremes of another front minus the default one, so that a
@@ -24,9 +24,9 @@ import sys
 import time
 from pathlib import Path
 
-from seatopt import pareto
-from seatopt.executor import Executor
 from seatopt.problem import build_sizing, load_sizing
+from seatopt.studies import pareto
+from seatopt.studies.executor import Executor
 
 PROBLEM = Path(__file__).resolve().parents[1] / "problems" / "min-peak-transport-80.toml"
 

@@ -19,9 +19,9 @@ import json
 import sys
 import time
 
-from seatopt.executor import Executor
 from seatopt.problem import build_sizing, load_sizing
-from seatopt.robust import robust_model, robust_study
+from seatopt.studies.executor import Executor
+from seatopt.studies.robust import robust_model, robust_study
 
 PROBLEM = "problems/min-peak-transport-80.toml"
 DESIGN = {"longitudinal": {"strength": 13679.764114594185, "natural_frequency": 29.31093784272906}}

@@ -11,9 +11,10 @@ from importlib.metadata import PackageNotFoundError, version
 # the other core to a second Pareto worker.  Read when the IPOPT plugin first loads.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
-from . import formulas, pulses, seats, units
-from .formulas import srs
-from .simulate import Event, Trajectory, simulate
+from .naca1332 import formulas
+from .naca1332.formulas import srs
+from .physics import pulses, seats, units
+from .physics.simulate import Event, Trajectory, simulate
 
 try:
     __version__ = version("seatopt")
@@ -21,7 +22,7 @@ except PackageNotFoundError:  # running from a source tree without installation
     __version__ = "0.0.0+unknown"
 
 # Loaded on first use: bounds and records import cvxpy (about 1 s), batch numba (0.3 s).
-_LAZY_MODULES = ("batch", "bounds", "records")
+_LAZY_MODULES = {"batch": "physics.batch", "bounds": "bounds", "records": "records"}
 
 
 # Loaded on first use too: the sizing solver imports CasADi.
@@ -32,7 +33,7 @@ def __getattr__(name: str):
     import importlib
 
     if name in _LAZY_MODULES:
-        return importlib.import_module(f"{__name__}.{name}")
+        return importlib.import_module(f"{__name__}.{_LAZY_MODULES[name]}")
     if name in _LAZY_NAMES:
         module = importlib.import_module(f"{__name__}.{_LAZY_NAMES[name] or name}")
         return module if _LAZY_NAMES[name] is None else getattr(module, name)

@@ -84,8 +84,8 @@ import cvxpy as cp
 import numpy as np
 from scipy.optimize import OptimizeResult
 
-from .pulses import Composite, Pulse, Record, Sequence
-from .units import G0, parse
+from .physics.pulses import Composite, Pulse, Record, Sequence
+from .physics.units import G0, parse
 
 __all__ = [
     "BoundResult",

@@ -15,7 +15,7 @@ from typing import Annotated, Any
 
 from pydantic import BaseModel, BeforeValidator, ConfigDict, ValidationError, ValidationInfo
 
-from .units import G0, UnitError, parse
+from .physics.units import G0, UnitError, parse
 
 __all__ = [
     "Accel",

@@ -16,8 +16,8 @@ import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 
 from .files import save_figure, write_atomic  # noqa: E402
-from .pulses import Pulse  # noqa: E402
-from .simulate import Trajectory, simulate  # noqa: E402
+from .physics.pulses import Pulse  # noqa: E402
+from .physics.simulate import Trajectory, simulate  # noqa: E402
 
 if TYPE_CHECKING:  # the sizing package imports CasADi: only the type checker needs it here
     from .sizing import Sizing, SizingResult

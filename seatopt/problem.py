@@ -22,7 +22,6 @@ from pydantic import (
     field_validator,
 )
 
-from . import pulses, seats
 from .fileformat import (
     Accel,
     ForceOrG,
@@ -39,8 +38,9 @@ from .fileformat import (
     quantity,
     read_toml,
 )
-from .plausible import check_mass, check_pulse
-from .units import G0, parse
+from .physics import pulses, seats
+from .physics.plausible import check_mass, check_pulse
+from .physics.units import G0, parse
 
 __all__ = [
     "ProblemError",
@@ -233,7 +233,7 @@ def pulse_from_spec(
     p: PulseSpec, source: str = "", g: float = G0, where: str = "pulse"
 ) -> pulses.Pulse:
     """The pulse a ``[pulse]`` table describes (CSV paths relative to ``source``'s folder),
-    refused if outside physical sense (:func:`seatopt.plausible.check_pulse`)."""
+    refused if outside physical sense (:func:`seatopt.physics.plausible.check_pulse`)."""
     try:
         pulse = _pulse(p, source, g)
     except ValueError as exc:  # name the table the pulse came from
@@ -381,8 +381,8 @@ class SizingProblem(Strict):
     load_cases: tuple[LoadCaseSpec, ...] = Field(min_length=1)
     objective: ObjectiveSpec = ObjectiveSpec()
     options: OptionsSpec = OptionsSpec()
-    # Tables read and validated by the modules that use them (seatopt.robust: the
-    # uncertainty model of a Monte Carlo study; seatopt.pareto: a front's defaults), so
+    # Tables read and validated by the modules that use them (seatopt.studies.robust: the
+    # uncertainty model of a Monte Carlo study; seatopt.studies.pareto: a front's defaults), so
     # that a sizing file can carry them without this schema knowing their keys.
     robust: dict[str, Any] | None = None
     pareto: dict[str, Any] | None = None
@@ -435,8 +435,8 @@ def _param(value: Any, key: str, where: str, mass: float):
 
 
 def _family(spec: FamilySpec, where: str, mass: float, source: str):
-    """The :class:`~seatopt.family.StrengthFamily` of an axis's ``family`` table."""
-    from .family import StrengthFamily
+    """The :class:`~seatopt.physics.family.StrengthFamily` of an axis's ``family`` table."""
+    from .physics.family import StrengthFamily
 
     name = f"{where}.family"
     if spec.csv is not None:

@@ -4,7 +4,7 @@ A result read months later must say what produced it: the seatopt version, the p
 file (its path and the SHA-256 of its bytes, so an edited file is told apart from the one
 that was run), the options, the date and the platform.  The *study* is the part of that
 record that decides the answers (version, problem content, options): a checkpoint is
-resumed only by the same study (see :class:`seatopt.executor.Checkpoint`).
+resumed only by the same study (see :class:`seatopt.studies.executor.Checkpoint`).
 """
 
 from __future__ import annotations

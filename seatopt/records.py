@@ -61,8 +61,8 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.signal import filtfilt, freqz
 
-from .pulses import Composite, HalfSine, Trapezoid, check_samples, from_csv
-from .units import G0
+from .physics.pulses import Composite, HalfSine, Trapezoid, check_samples, from_csv
+from .physics.units import G0
 
 __all__ = [
     "CFC_CLASSES",

@@ -3,7 +3,7 @@
 The reference against which the optimiser's answers are judged: a dense search of the same
 design space, every design evaluated by the exact simulator.  Nothing here uses
 :mod:`seatopt.solve`'s internals: a design's force law is built from :mod:`seatopt.seats`
-with the grid's values, every load case is run by :func:`seatopt.simulate.simulate`, and a
+with the grid's values, every load case is run by :func:`seatopt.physics.simulate.simulate`, and a
 design is feasible when the exact figures meet the axis's limits (stroke, peak tolerance,
 no break, no bottoming).  Only the problem's description is read from the
 :class:`seatopt.solve.Sizing` (its axes, load cases, occupant and mass model are data).
@@ -39,7 +39,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from seatopt import pulses, seats
-from seatopt.simulate import simulate
+from seatopt.physics.simulate import simulate
 from seatopt.sizing import Axis, LoadCase, Sizing, Var
 
 __all__ = [

@@ -5,7 +5,7 @@ import math
 from hypothesis import strategies as st
 
 from seatopt import pulses
-from seatopt.seats import Crushable, Duplex, Elastic, ElasticPlastic
+from seatopt.physics.seats import Crushable, Duplex, Elastic, ElasticPlastic
 
 M = 90.718474  # 200 lb, the report's passenger
 G = 9.80665

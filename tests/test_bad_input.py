@@ -12,7 +12,7 @@ import shlex
 import pytest
 
 from seatopt import pulses, seats, units
-from seatopt.simulate import simulate
+from seatopt.physics.simulate import simulate
 
 
 def _csv(text, read):

@@ -16,8 +16,8 @@ from hypothesis import strategies as st
 from random_seats import SEAT_ARGS, SHAPED_PULSES, random_seat
 
 from seatopt import batch, pulses, simulate
-from seatopt.dri import OMEGA, ZETA, dri
-from seatopt.seats import Crushable, Duplex, Elastic, ElasticPlastic
+from seatopt.physics.dri import OMEGA, ZETA, dri
+from seatopt.physics.seats import Crushable, Duplex, Elastic, ElasticPlastic
 
 M = 90.718474  # 200 lb, the report's passenger
 G = 9.80665
@@ -272,7 +272,7 @@ def test_dri_of_the_weight_alone():
     ],
 )
 def test_dri_matches_the_spine_filter_on_a_fine_trajectory(seat, pulse, weight):
-    """The exact DRI against :func:`seatopt.dri.dri` (a ramp-invariant filter, exact for
+    """The exact DRI against :func:`seatopt.physics.dri.dri` (a ramp-invariant filter, exact for
     piecewise-linear input) of the reference trajectory sampled every 10 µs: their
     difference is the filter's interpolation of F/m between samples, O((ω·10 µs)²), and
     its ramp from rest at the start where the weight is on (a step here)."""

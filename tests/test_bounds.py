@@ -24,7 +24,7 @@ from hypothesis import strategies as st
 
 from seatopt import bounds, pulses, seats
 from seatopt.cli import bound as bound_verb
-from seatopt.simulate import simulate
+from seatopt.physics.simulate import simulate
 
 REL = 1e-4
 

@@ -8,9 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from seatopt import design_chart as dc
 from seatopt import formulas
 from seatopt.cli import design_chart as design_chart_verb
+from seatopt.naca1332 import design_chart as dc
 
 ROOT = Path(__file__).resolve().parents[1]
 G = 32 * 0.3048

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from seatopt.dri import OMEGA, ZETA, dri, spine_response
+from seatopt.physics.dri import OMEGA, ZETA, dri, spine_response
 
 G = 9.80665
 
@@ -74,9 +74,9 @@ def test_vertical_absorber_with_a_dri_limit_against_a_scan():
     from dataclasses import replace
 
     from seatopt import seats
-    from seatopt.dri import dri as dri_of
+    from seatopt.physics.dri import dri as dri_of
+    from seatopt.physics.simulate import simulate
     from seatopt.problem import build_sizing, load_sizing
-    from seatopt.simulate import simulate
     from seatopt.sizing import solve
 
     m = 90.718474

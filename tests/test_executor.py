@@ -1,5 +1,5 @@
-"""Tests of seatopt.executor: executors agree, checkpoints survive interruption and tearing,
-atomic writes never leave a half-written file, the progress bar's arithmetic.
+"""Tests of seatopt.studies.executor: executors agree, checkpoints survive interruption and
+tearing, atomic writes never leave a half-written file, the progress bar's arithmetic.
 
 Expected values are closed forms (square roots of perfect squares, ETA = remaining / rate
 for a clock the test drives), never the code's own output.
@@ -21,17 +21,17 @@ from pathlib import Path
 
 import pytest
 
-from seatopt import executor as ex_mod
 from seatopt import files
 from seatopt.cli.options import add_arguments, executor_from_args
-from seatopt.executor import (
+from seatopt.files import write_atomic
+from seatopt.studies import executor as ex_mod
+from seatopt.studies.executor import (
     Checkpoint,
     CheckpointError,
     Executor,
     Progress,
     sweep,
 )
-from seatopt.files import write_atomic
 
 ITEMS = [0, 1, 4, 9, 16, -1, 25, 36]  # -1: math.sqrt raises ValueError
 
@@ -449,7 +449,7 @@ def _children(pid: int) -> list[int]:
 
 _KILLED_PARENT = """
 import sys, time
-from seatopt.executor import Executor
+from seatopt.studies.executor import Executor
 if __name__ == "__main__":
     ex = Executor(workers=2)
     ex._starter.join(timeout=120)

@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from seatopt import pulses, seats
-from seatopt.family import StrengthFamily
-from seatopt.simulate import simulate
+from seatopt.physics.family import StrengthFamily
+from seatopt.physics.simulate import simulate
 from seatopt.sizing import Axis, LoadCase, Sizing, Var, solve
 
 M, G = 90.718474, 9.80665

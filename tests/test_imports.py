@@ -1,6 +1,8 @@
 """The package's import structure, read from its source with :mod:`ast` (nothing is imported):
-no import cycle among seatopt's modules, and the command line kept in :mod:`seatopt.cli`,
-the only package that imports argparse and the one no other module imports.
+no import cycle among seatopt's modules; the subpackages in layers, each importing only
+from those below it (:data:`LAYERS`), the physics from nothing else of seatopt; and the
+command line kept in :mod:`seatopt.cli`, the only package that imports argparse and the
+one no other module imports.
 
 Every import counts, at module level or inside a function (a function-level import still
 ties the two modules together: it only defers the cycle to the first call).
@@ -17,6 +19,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = "seatopt"
 CLI = f"{PACKAGE}.cli"
+# The subpackages from the bottom up: a module may import from its own layer and those
+# below it, never from one above.  The top-level modules (file formats, bounds, records,
+# problem files, plots) sit between them and are held by the cycle test.
+LAYERS = ("physics", "naca1332", "sizing", "studies", "cli")
 
 
 @dataclass(frozen=True)
@@ -125,10 +131,10 @@ def test_the_walk_resolves_every_form_of_import():
     """The resolution itself, on the forms the package uses, so that a graph without a
     cycle is not merely a graph without edges."""
     graph = _graph(_all_imports())
-    assert "seatopt.formulas" in graph["seatopt"]  # from . import formulas (in __init__)
-    assert "seatopt.pulses" in graph["seatopt.formulas"]  # from .pulses import Pulse
+    assert "seatopt.naca1332.formulas" in graph["seatopt"]  # from .naca1332 import formulas
+    assert "seatopt.physics.pulses" in graph["seatopt.naca1332.formulas"]  # from ..physics…
     assert "seatopt.bounds" in graph["seatopt.sizing.certify"]  # from ..bounds import …
-    assert "seatopt.sizing" in graph["seatopt.pareto"]  # from .sizing import solve
+    assert "seatopt.sizing" in graph["seatopt.studies.pareto"]  # from ..sizing import solve
     assert "seatopt.sizing.exact" in graph["seatopt.plots"]  # inside a function
     assert "seatopt" in graph["seatopt.provenance"]  # from . import __version__
     assert "seatopt.cli.options" in graph["seatopt.cli.bound"]
@@ -158,3 +164,33 @@ def test_nothing_below_the_command_line_imports_it():
         if _outside_cli(imp) and (imp.target == CLI or imp.target.startswith(f"{CLI}."))
     ]
     assert not found, "seatopt.cli imported outside seatopt/cli/: " + ", ".join(found)
+
+
+def _layer(module: str) -> int | None:
+    parts = module.split(".")
+    if len(parts) < 2 or parts[1] not in LAYERS:
+        return None
+    return LAYERS.index(parts[1])
+
+
+def test_every_subpackage_imports_only_from_the_layers_below_it():
+    found = [
+        f"{_where(imp)} ({imp.target})"
+        for imp in _all_imports()
+        if (low := _layer(imp.importer)) is not None
+        and (high := _layer(imp.target)) is not None
+        and high > low
+    ]
+    assert not found, "upward imports between subpackages: " + ", ".join(found)
+
+
+def test_the_physics_imports_nothing_else_of_seatopt():
+    physics = f"{PACKAGE}.physics"
+    found = [
+        f"{_where(imp)} ({imp.target})"
+        for imp in _all_imports()
+        if imp.importer.startswith(physics)
+        and imp.target.startswith(f"{PACKAGE}.")
+        and not imp.target.startswith(physics)
+    ]
+    assert not found, "seatopt.physics imports from above it: " + ", ".join(found)

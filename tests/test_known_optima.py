@@ -21,7 +21,7 @@ import pytest
 from scipy.optimize import brentq
 
 from seatopt import pulses, seats
-from seatopt.simulate import simulate
+from seatopt.physics.simulate import simulate
 from seatopt.sizing import Axis, LoadCase, MassModel, Sizing, Var, solve
 from seatopt.sizing.transcribe import Collocation
 

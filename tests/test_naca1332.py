@@ -15,8 +15,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from seatopt import design_chart as dc
-from seatopt import formulas, naca1332, pulses
+from seatopt import formulas, pulses
+from seatopt.naca1332 import charts as naca1332
+from seatopt.naca1332 import design_chart as dc
 
 REPORTS = Path(__file__).resolve().parents[1] / "reports" / "naca1332"
 G = 32 * 0.3048  # the report's g, 32 ft/s², typed here

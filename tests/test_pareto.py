@@ -11,9 +11,10 @@ import os
 import numpy as np
 import pytest
 
-from seatopt import pareto, pulses
-from seatopt.executor import Checkpoint, Executor
+from seatopt import pulses
 from seatopt.sizing import Axis, LoadCase, Sizing, Var
+from seatopt.studies import pareto
+from seatopt.studies.executor import Checkpoint, Executor
 
 M = 90.718474
 G = 9.80665

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from seatopt import report
 from seatopt.problem import is_sizing
+from seatopt.studies import report
 
 ROOT = Path(__file__).resolve().parents[1]
 SIZING = sorted(p for p in (ROOT / "problems").glob("*.toml") if is_sizing(p))

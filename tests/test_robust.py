@@ -1,5 +1,5 @@
-"""Tests of seatopt.robust: perturbed pulses, sampling, the exceedance probability against an
-independent answer, its interval, the CLI with resume, and bad [robust] input.
+"""Tests of seatopt.studies.robust: perturbed pulses, sampling, the exceedance probability
+against an independent answer, its interval, the CLI with resume, and bad [robust] input.
 
 Independent answers: velocity changes of perturbed pulses from the shapes' closed forms
 (ΔV of every base shape is linear in its magnitude and in its time spans); the exceedance
@@ -22,9 +22,10 @@ from scipy.stats import binom
 
 from seatopt import pulses, seats
 from seatopt.cli import main
-from seatopt.executor import Executor, Progress
+from seatopt.physics.simulate import simulate
 from seatopt.problem import ProblemError, build_sizing, load_sizing
-from seatopt.robust import (
+from seatopt.studies.executor import Executor, Progress
+from seatopt.studies.robust import (
     HYBRID_III_5TH_FEMALE,
     HYBRID_III_95TH_MALE,
     clopper_pearson,
@@ -33,7 +34,6 @@ from seatopt.robust import (
     robust_model,
     robust_study,
 )
-from seatopt.simulate import simulate
 
 PROBLEM = "problems/min-peak-transport-80.toml"
 # A design of PROBLEM (elastic-plastic, plateau = strength): 14.44 kN (16.2 g for 200 lb),
@@ -272,7 +272,7 @@ def _write_design(tmp_path: Path, design=DESIGN) -> Path:
 def test_cli_interrupt_and_resume(tmp_path, monkeypatch, capsys):
     """Ctrl-C after 4 samples: exit 130, 4 samples checkpointed; --resume computes the other
     8 and reports what a study without interruption reports."""
-    import seatopt.robust as robust
+    import seatopt.studies.robust as robust
 
     monkeypatch.setattr(robust, "_CHUNK", 1)  # a task per sample, so that 4 updates are 4
     design = _write_design(tmp_path)
@@ -383,7 +383,7 @@ def test_unreachable_dask_scheduler(tmp_path, monkeypatch, capsys):
     """A scheduler that cannot be reached is a one-line error naming the flag (exit 2),
     not a traceback."""
     pytest.importorskip("distributed")
-    import seatopt.executor as executor
+    import seatopt.studies.executor as executor
 
     monkeypatch.setattr(executor, "_DASK_TIMEOUT", 1.0)
     argv = ["robust", PROBLEM, "--dask", "tcp://127.0.0.1:9"]  # discard port: nobody listens
@@ -396,7 +396,7 @@ def test_unreachable_dask_scheduler(tmp_path, monkeypatch, capsys):
 
 def test_failing_samples_are_counted_not_fatal(sizing, monkeypatch):
     """A sample whose simulation raises is reported as failed; the others are counted."""
-    import seatopt.robust as robust
+    import seatopt.studies.robust as robust
 
     real = robust._Evaluate.__call__
 

@@ -17,7 +17,7 @@ from conftest import INCH, LB, LBF
 from scipy.integrate import quad
 
 from seatopt import seats, units
-from seatopt.backend import EXACT, Smooth
+from seatopt.physics.backend import EXACT, Smooth
 
 REL = 1e-12
 QUAD = 1e-9

@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 from random_seats import SEAT_ARGS, SHAPED_PULSES, random_seat
 
 from seatopt import pulses
-from seatopt.seats import Crushable, Elastic, ElasticPlastic
-from seatopt.simulate import simulate
+from seatopt.physics.seats import Crushable, Elastic, ElasticPlastic
+from seatopt.physics.simulate import simulate
 
 M = 90.718474  # 200 lb, the report's passenger
 G = 9.80665

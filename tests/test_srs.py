@@ -16,8 +16,8 @@ from scipy.integrate import solve_ivp
 
 from seatopt import formulas as fm
 from seatopt import pulses
-from seatopt.seats import Elastic
-from seatopt.simulate import simulate
+from seatopt.physics.seats import Elastic
+from seatopt.physics.simulate import simulate
 
 FS = 200.0  # Hz: the 0.1 s half-sine has 20 steps; fs/6 = 33 Hz
 T_PULSE = 0.1

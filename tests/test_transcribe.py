@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from seatopt import pulses, seats
-from seatopt.simulate import simulate
+from seatopt.physics.simulate import simulate
 from seatopt.sizing.transcribe import Collocation, MultipleShooting, Scenario, mesh, transcribe
 
 M = 90.718474

@@ -8,9 +8,9 @@ import json
 from typing import Any
 
 from ..bounds import peak_bound, stroke_bound
+from ..physics.pulses import Pulse
+from ..physics.units import G0, convert, parse
 from ..problem import build_pulse, build_sizing, is_sizing, load, load_sizing
-from ..pulses import Pulse
-from ..units import G0, convert, parse
 from .options import add_verb
 
 __all__ = ["register", "run"]

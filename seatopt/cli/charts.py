@@ -7,7 +7,7 @@ import argparse
 import time
 from typing import Any
 
-from ..naca1332 import CHARTS, write_charts
+from ..naca1332.charts import CHARTS, write_charts
 from .options import add_verb, default_out
 
 __all__ = ["register", "run"]

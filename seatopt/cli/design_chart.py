@@ -1,5 +1,5 @@
 """``seatopt design-chart``: the report's seat design method (Fig. 15) beside the exact
-time-domain answer (:mod:`seatopt.design_chart`)."""
+time-domain answer (:mod:`seatopt.naca1332.design_chart`)."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from ..design_chart import DesignChartError, design_chart, load, write_outputs
+from ..naca1332.design_chart import DesignChartError, design_chart, load, write_outputs
 from .options import add_verb, default_out
 
 __all__ = ["register", "run"]

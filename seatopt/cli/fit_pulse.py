@@ -10,8 +10,8 @@ from pathlib import Path
 from typing import Any
 
 from ..files import save_figure, write_atomic
+from ..physics.units import G0
 from ..records import CFC_CLASSES, MAX_SECONDARIES, fit_pulse, plot_fit
-from ..units import G0
 from .options import add_verb, whole_number
 
 __all__ = ["register", "run"]

@@ -8,7 +8,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from ..executor import MAX_WORKERS, Executor
+from ..studies.executor import MAX_WORKERS, Executor
 
 __all__ = [
     "FIGURE_FORMATS",
@@ -114,7 +114,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     Parameters
     ----------
     parser : argparse.ArgumentParser
-        The parser of a verb that sweeps (:func:`seatopt.executor.sweep`).
+        The parser of a verb that sweeps (:func:`seatopt.studies.executor.sweep`).
     """
     where = parser.add_mutually_exclusive_group()
     where.add_argument(
@@ -147,7 +147,7 @@ def executor_from_args(args: argparse.Namespace) -> Executor:
 
     Returns
     -------
-    seatopt.executor.Executor
+    seatopt.studies.executor.Executor
         Not yet started: use it as a context manager.
     """
     return Executor(workers=getattr(args, "workers", 1), dask=getattr(args, "dask", None))

@@ -1,5 +1,5 @@
 """``seatopt pareto``: a Pareto front of two quantities by epsilon constraints, every point
-verified (:mod:`seatopt.pareto`)."""
+verified (:mod:`seatopt.studies.pareto`)."""
 
 from __future__ import annotations
 
@@ -7,8 +7,10 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from ..executor import Checkpoint
-from ..pareto import (
+from ..problem import build_sizing, load_sizing
+from ..provenance import provenance, run_options, study
+from ..studies.executor import Checkpoint
+from ..studies.pareto import (
     MAX_POINTS,
     Front,
     design_chart_points,
@@ -20,8 +22,6 @@ from ..pareto import (
     write_outputs,
     x_span,
 )
-from ..problem import build_sizing, load_sizing
-from ..provenance import provenance, run_options, study
 from .options import add_arguments, add_verb, default_out, executor_from_args, whole_number
 
 __all__ = ["register", "run"]

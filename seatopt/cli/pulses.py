@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
-from .. import pulses
-from ..units import G0
+from ..physics import pulses
+from ..physics.units import G0
 from .options import add_verb
 
 __all__ = ["register", "run"]

@@ -1,5 +1,5 @@
 """``seatopt report``: an HTML and Markdown engineering report of a sizing problem
-(:mod:`seatopt.report`)."""
+(:mod:`seatopt.studies.report`)."""
 
 from __future__ import annotations
 
@@ -7,8 +7,8 @@ import argparse
 from pathlib import Path
 from typing import Any
 
-from ..pareto import MAX_POINTS
-from ..report import build_report
+from ..studies.pareto import MAX_POINTS
+from ..studies.report import build_report
 from .options import add_arguments, add_verb, default_out, executor_from_args, whole_number
 
 __all__ = ["register", "run"]

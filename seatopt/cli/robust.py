@@ -1,5 +1,5 @@
 """``seatopt robust``: the Monte Carlo study of a design, the chance of exceeding each limit
-under an uncertain pulse and occupant (:mod:`seatopt.robust`)."""
+under an uncertain pulse and occupant (:mod:`seatopt.studies.robust`)."""
 
 from __future__ import annotations
 
@@ -10,11 +10,11 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from ..executor import Checkpoint
 from ..files import write_atomic
 from ..problem import ProblemError, SizingProblem, build_sizing, load_sizing
 from ..provenance import provenance, run_options, study
-from ..robust import RobustResult, histograms, load_design, robust_model, robust_study
+from ..studies.executor import Checkpoint
+from ..studies.robust import RobustResult, histograms, load_design, robust_model, robust_study
 from .options import add_arguments, add_verb, executor_from_args, whole_number
 
 if TYPE_CHECKING:

@@ -8,9 +8,9 @@ from pathlib import Path
 from typing import Any
 
 from ..files import save_figure, write_atomic
+from ..physics.simulate import Trajectory, simulate
 from ..problem import build_pulse, build_seat, load
 from ..provenance import provenance, run_options
-from ..simulate import Trajectory, simulate
 from .options import add_outputs, add_verb
 
 __all__ = ["register", "run"]

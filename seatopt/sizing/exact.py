@@ -11,8 +11,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .. import batch, pulses
-from ..simulate import simulate
+from ..physics import batch, pulses
+from ..physics.simulate import simulate
 from .model import Free, LoadCase, Sizing, design_values, seat_mass
 
 __all__ = [

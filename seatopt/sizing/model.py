@@ -11,9 +11,9 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.optimize import OptimizeResult
 
-from .. import pulses, seats
-from ..backend import is_symbolic
-from ..family import StrengthFamily
+from ..physics import pulses, seats
+from ..physics.backend import is_symbolic
+from ..physics.family import StrengthFamily
 from .transcribe import Collocation
 
 __all__ = [
@@ -61,7 +61,7 @@ class Axis:
     params: dict[str, float | Var]
     stroke_limit: float
     peak_limit: float | None = None
-    dri_limit: float | None = None  # Dynamic Response Index (seatopt.dri), vertical axes
+    dri_limit: float | None = None  # Dynamic Response Index (seatopt.physics.dri), vertical axes
     family: StrengthFamily | None = None  # strength follows the natural frequency
     hardening: float = 0.0
     stiffness: float = 1.0e7  # crushable onset stiffness

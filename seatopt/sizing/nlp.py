@@ -13,10 +13,11 @@ from functools import partial
 import casadi as ca
 import numpy as np
 
-from .. import interrupt, pulses
-from ..backend import is_symbolic
-from ..dri import spine_response
-from ..simulate import simulate
+from .. import interrupt
+from ..physics import pulses
+from ..physics.backend import is_symbolic
+from ..physics.dri import spine_response
+from ..physics.simulate import simulate
 from .exact import Exact, same_maximum, scenario_pulse
 from .model import Free, LoadCase, Sizing, design_values, seat_mass
 from .transcribe import Scenario, transcribe

@@ -17,7 +17,7 @@ from itertools import product
 import numpy as np
 from scipy.stats import qmc
 
-from .. import batch
+from ..physics import batch
 from .exact import Exact, Row, Runs, row, worst_timing
 from .model import Free, Sizing, design_values
 

@@ -7,7 +7,7 @@ variables, its defect constraints and the expressions the optimiser constrains: 
 occupant deceleration F/m and the distortion x at every evaluation point.
 
 The dynamics are those of :mod:`seatopt.simulate` with the seat law evaluated by the smooth
-back-end (:class:`seatopt.backend.Smooth`)::
+back-end (:class:`seatopt.physics.backend.Smooth`)::
 
     ẋ = v,    v̇ = a(t) + g_w − F(x, v, x_m)/m,    ẋ_m = ramp(v)·step(x − x_m)
 
@@ -26,10 +26,10 @@ from functools import cache
 import casadi as ca
 import numpy as np
 
-from ..backend import Smooth
-from ..dri import OMEGA, ZETA
-from ..pulses import Pulse
-from ..seats import ForceLaw
+from ..physics.backend import Smooth
+from ..physics.dri import OMEGA, ZETA
+from ..physics.pulses import Pulse
+from ..physics.seats import ForceLaw
 
 __all__ = ["Collocation", "MultipleShooting", "Scenario", "TrajectoryNLP", "transcribe", "mesh"]
 
@@ -83,7 +83,7 @@ class Scenario:
     t0: float = 0.0
     x0: float | None = None
     x_max: float | None = None
-    dri: bool = False  # carry the spine model's (δ, δ′) and output DRI (seatopt.dri)
+    dri: bool = False  # carry the spine model's (δ, δ′) and output DRI (seatopt.physics.dri)
     z0: object = None  # the whole scaled initial state (SX column), overriding x0 and v0
 
 

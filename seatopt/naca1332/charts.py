@@ -31,11 +31,12 @@ import numpy as np  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from scipy.optimize import brentq, minimize_scalar  # noqa: E402
 
+from ..files import save_figure  # noqa: E402
+from ..physics import pulses, seats  # noqa: E402
+from ..physics.simulate import simulate  # noqa: E402
+from ..physics.units import G_REPORT  # noqa: E402
 from . import design_chart as dc  # noqa: E402
-from . import formulas, pulses, seats  # noqa: E402
-from .files import save_figure  # noqa: E402
-from .simulate import simulate  # noqa: E402
-from .units import G_REPORT  # noqa: E402
+from . import formulas  # noqa: E402
 
 __all__ = [
     "G",

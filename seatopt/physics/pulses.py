@@ -6,7 +6,7 @@ superimposed at any time.  Every pulse here is a floor deceleration a(t) in m/sÂ
 decelerates the floor along the load axis), zero outside its support, and
 
 - evaluates on numpy arrays, floats and CasADi expressions from one definition
-  (``pulse(t)``; ``pulse.evaluate(t, ops)`` with a :mod:`seatopt.backend` back-end);
+  (``pulse(t)``; ``pulse.evaluate(t, ops)`` with a :mod:`seatopt.physics.backend` back-end);
 - knows its ``peak`` (m/sÂ²), ``duration`` (s, end of support) and ``delta_v`` (m/s, the
   exact integral of a(t), Eq. 6a for a half-sine);
 - lists its ``corners()``: the times where a(t) or its slope jumps, where the exact

@@ -11,7 +11,7 @@
 Content: the problem in words and units; the floor pulses; the optimal design; the exact
 figures per load case; time histories (floor and occupant deceleration, stroke, energy);
 active constraints with what relaxing each is worth (IPOPT's multipliers); the Pareto front
-(:mod:`seatopt.pareto`) with the physical limit; and the gap between the optimum and the
+(:mod:`seatopt.studies.pareto`) with the physical limit; and the gap between the optimum and the
 limit no seat can beat (:mod:`seatopt.bounds`).
 
 The page is built from one list of blocks (headings, paragraphs, tables, figures), rendered
@@ -30,9 +30,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .problem import SizingProblem, build_sizing, load_sizing
-from .sizing import Sizing, SizingResult, worth_text
-from .units import G0
+from ..physics.units import G0
+from ..problem import SizingProblem, build_sizing, load_sizing
+from ..sizing import Sizing, SizingResult, worth_text
 
 __all__ = ["Block", "render_html", "render_markdown", "build_report"]
 
@@ -226,7 +226,7 @@ def _pulse_words(pulse) -> str:
 
 
 def _problem_blocks(problem: SizingProblem, sizing: Sizing) -> list[Block]:
-    from .sizing import Var
+    from ..sizing import Var
 
     goal = (
         "the worst peak occupant deceleration over the load cases"
@@ -300,7 +300,7 @@ def _pulse_figure(sizing: Sizing, record: dict) -> bytes:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .sizing.exact import scenario_pulse as _scenario_pulse
+    from ..sizing.exact import scenario_pulse as _scenario_pulse
 
     worst = [lc.get("worst_secondary_start_s") for lc in record.get("load_cases") or []]
     worst += [None] * (len(sizing.load_cases) - len(worst))
@@ -422,7 +422,7 @@ def _active_blocks(record: dict) -> list[Block]:
 
 def _gap_blocks(sizing: Sizing, record: dict) -> list[Block]:
     """The optimum's peak beside the least peak any seat could reach with the same stroke."""
-    from .bounds import peak_bound
+    from ..bounds import peak_bound
 
     blocks = [Block("h2", "Gap to the physical limit")]
     if not record.get("load_cases"):
@@ -568,7 +568,7 @@ def build_report(
         The report's folder (created).
     points : int, optional
         Points of the front (default: the file's ``[pareto]`` table, else 12).
-    executor : seatopt.executor.Executor, optional
+    executor : seatopt.studies.executor.Executor, optional
         Where the solves run (the optimum and the front's points share it).
     resume : bool
         Take the points a previous, interrupted run saved in ``out``.
@@ -579,11 +579,11 @@ def build_report(
         The files written.  An interrupted run writes nothing but its checkpoint and
         raises :class:`KeyboardInterrupt`.
     """
+    from ..files import write_atomic
+    from ..plots import solution_plots
+    from ..provenance import provenance, study
     from . import pareto
     from .executor import Checkpoint
-    from .files import write_atomic
-    from .plots import solution_plots
-    from .provenance import provenance, study
 
     problem = load_sizing(path)
     sizing = build_sizing(problem)

@@ -15,7 +15,7 @@ The report sizes a seat for a design pulse in four steps (text of Figs. 15a–15
    strength–frequency family of the seat type (the designer's static test data).
 
 Beside it, :func:`design_chart` computes the exact time-domain answer to the same
-question with the event-driven simulator (:func:`seatopt.simulate.simulate`):
+question with the event-driven simulator (:func:`seatopt.physics.simulate.simulate`):
 
 - the peak occupant deceleration of a linear elastic seat, k = (2π f_n)² m, in the
   composite pulse with the secondary at its *worst* start time on the base pulse
@@ -49,8 +49,7 @@ from pydantic import (
 from scipy import signal
 from scipy.optimize import minimize_scalar
 
-from . import formulas, pulses, seats
-from .fileformat import (
+from ..fileformat import (
     Accel,
     ForceOrG,
     Frequency,
@@ -61,9 +60,11 @@ from .fileformat import (
     describe_errors,
     read_toml,
 )
-from .files import save_figure
-from .simulate import simulate
-from .units import G0, UnitError, parse
+from ..files import save_figure
+from ..physics import pulses, seats
+from ..physics.simulate import simulate
+from ..physics.units import G0, UnitError, parse
+from . import formulas
 
 __all__ = [
     "DesignChartError",

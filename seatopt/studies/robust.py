@@ -44,9 +44,9 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import BeforeValidator, Field, ValidationError, model_validator
 
-from . import pulses
+from ..fileformat import ProblemError, Strict, describe_errors, quantity
+from ..physics import pulses
 from .executor import Checkpoint, Executor, sweep
-from .fileformat import ProblemError, Strict, describe_errors, quantity
 
 __all__ = [
     "HYBRID_III_5TH_FEMALE",
@@ -285,7 +285,7 @@ class _Case:
 
 SIMULATORS = ("batch", "reference")
 """How samples are simulated: the compiled batch simulator (:mod:`seatopt.batch`), or one
-:func:`seatopt.simulate.simulate` run each (the reference, a slow cross-check)."""
+:func:`seatopt.physics.simulate.simulate` run each (the reference, a slow cross-check)."""
 
 _CHUNK = 100  # samples in one task: one batch call, one checkpoint line
 
@@ -332,7 +332,7 @@ class _Evaluate:
             return []
         if self.simulator == "reference":
             return [self._reference(case, p, m) for p, m in zip(moved, masses, strict=True)]
-        from . import batch
+        from ..physics import batch
 
         res = batch.simulate(
             case.seat, moved, mass=masses, weight=case.weight, v0=case.v0, g=self.g
@@ -351,7 +351,7 @@ class _Evaluate:
         ]
 
     def _reference(self, case: _Case, pulse, mass: float) -> dict:
-        from .simulate import simulate
+        from ..physics.simulate import simulate
 
         try:
             tr = simulate(case.seat, pulse, mass=mass, weight=case.weight, v0=case.v0, g=self.g)
@@ -541,7 +541,7 @@ def robust_study(
     samples, seed : int, optional
         Override the model's.
     executor, checkpoint, resume
-        As for :func:`seatopt.executor.sweep`; a task (and a checkpoint line) is a chunk of
+        As for :func:`seatopt.studies.executor.sweep`; a task (and a checkpoint line) is a chunk of
         samples, simulated in one batch.
     simulator : {"batch", "reference"}
         See :data:`SIMULATORS`.

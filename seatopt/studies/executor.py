@@ -17,7 +17,7 @@ Pareto front, a parameter grid) and keeps what it has:
 
 Example
 -------
->>> from seatopt.executor import Executor, sweep
+>>> from seatopt.studies.executor import Executor, sweep
 >>> with Executor(workers=2) as ex:                                   # doctest: +SKIP
 ...     res = sweep(simulate_one, samples, executor=ex, checkpoint="out/points.jsonl")
 >>> res.done, res.failed, res.interrupted                             # doctest: +SKIP
@@ -39,7 +39,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
-from .files import write_atomic
+from ..files import write_atomic
 
 __all__ = [
     "Progress",
@@ -245,7 +245,7 @@ class Checkpoint:
                 )
             return False
         if self.study is not None:
-            from .provenance import study_differences
+            from ..provenance import study_differences
 
             differ = study_differences(saved, self.study)
             if differ:
@@ -374,7 +374,7 @@ def _exit_with(sentinel: int) -> None:
 # The modules a worker needs for a sizing point or a Monte Carlo sample: numpy, scipy and
 # CasADi with them (1-2 s to import by the machine's state, paid once by the fork server,
 # not per worker).
-_PRELOAD = ("seatopt.sizing", "seatopt.pareto", "seatopt.robust")
+_PRELOAD = ("seatopt.sizing", "seatopt.studies.pareto", "seatopt.studies.robust")
 
 
 class Executor:

@@ -30,7 +30,7 @@ the highest finished, verified point below it, with ``warm_starts`` starts (the
 neighbour's design first, see :func:`seatopt.sizing.solve`).  With W workers a wave of W
 points moves up the range, each started from the best-placed finished point, so only one
 point is solved cold (more where the lowest points do not verify).  While worker
-processes start (:attr:`seatopt.executor.Executor.starting`, about 2 s of imports), this
+processes start (:attr:`seatopt.studies.executor.Executor.starting`, about 2 s of imports), this
 process solves the lowest points itself, the cold one first.  Where a cold point still
 goes to a worker, a cold solve with several starts takes several times a warm one; with a
 worker to spare it is paired with a single-start solve of the same point, the wave goes on
@@ -85,10 +85,10 @@ from typing import Any
 
 import numpy as np
 
-from .problem import ProblemError, SizingProblem
-from .results import result_json
-from .sizing import FEASIBLE, Sizing, solve
-from .units import G0, UnitError, parse
+from ..physics.units import G0, UnitError, parse
+from ..problem import ProblemError, SizingProblem
+from ..results import result_json
+from ..sizing import FEASIBLE, Sizing, solve
 
 __all__ = [
     "QUANTITIES",
@@ -297,7 +297,7 @@ def _plain(value: Any) -> Any:
 
 def _seat_mass(sizing: Sizing, design: dict) -> float:
     # The solver's own evaluation of the mass model (one definition of the mass).
-    from .sizing.model import seat_mass
+    from ..sizing.model import seat_mass
 
     return float(seat_mass(sizing, design))
 
@@ -650,9 +650,9 @@ def pareto(
         The problem.
     spec : FrontSpec
         From :func:`front_spec`.
-    executor : seatopt.executor.Executor, optional
+    executor : seatopt.studies.executor.Executor, optional
         Where the points run (default: in this process).
-    checkpoint : seatopt.executor.Checkpoint, optional
+    checkpoint : seatopt.studies.executor.Checkpoint, optional
         Every finished point is appended there; with ``resume`` the points it holds for
         this front (same quantities and ε) are taken instead of solved.
     starts : int
@@ -970,7 +970,7 @@ def limit_overlay(sizing: Sizing, spec: FrontSpec, x_range=None, count: int = 25
         least peak with the axis's stroke limit S), ``{"kind": "stroke_floor",
         "stroke_m": S, "peak_g": P}`` (stroke–mass chart with a peak limit P), or None.
     """
-    from .bounds import bound_curve, peak_bound, stroke_bound
+    from ..bounds import bound_curve, peak_bound, stroke_bound
 
     pair = {_split(spec.x)[0], _split(spec.y)[0]}
     axis = sizing.axis(spec.axes[0])
@@ -1008,8 +1008,9 @@ def design_chart_points(problem: SizingProblem, sizing: Sizing, spec: FrontSpec)
     list of dict
         ``label``, ``stroke_m``, ``peak_g`` (standard g); empty where it does not apply.
     """
-    from . import design_chart, seats
-    from .simulate import simulate
+    from ..naca1332 import design_chart
+    from ..physics import seats
+    from ..physics.simulate import simulate
 
     if {_split(spec.x)[0], _split(spec.y)[0]} != {"stroke", "peak_g"}:
         return []
@@ -1261,7 +1262,7 @@ def write_outputs(
 ) -> list[Path]:
     """Write ``<stem>.json`` (points with designs), ``<stem>.csv`` and ``<stem>.png``
     atomically into ``out``; returns the paths written."""
-    from .files import write_atomic
+    from ..files import write_atomic
 
     out.mkdir(parents=True, exist_ok=True)
     paths = [out / f"{stem}.json", out / f"{stem}.csv"]

@@ -10,7 +10,7 @@ Each law is defined once, as a sum of piecewise-linear *terms* of u::
 
 from which follow, with no second definition, the loading curve, the work integral
 ∫₀ᵘ backbone, the elastic energy and the plastic dissipation.  Each term is evaluated by a
-:mod:`seatopt.backend` back-end: exactly (numpy, CasADi ``fmax``/``if_else``), smoothly
+:mod:`seatopt.physics.backend` back-end: exactly (numpy, CasADi ``fmax``/``if_else``), smoothly
 (softplus of width ``smoothing`` in distortion, for the optimiser), or branch-frozen (the
 event-driven simulator, which stops at every kink).
 
@@ -119,7 +119,7 @@ class ForceLaw:
     damping_ratio : float
         Viscous damping ratio ζ of the initial stiffness; c = 2ζ√(k m).
     smoothing : float
-        Distortion band δ (m) over which :class:`~seatopt.backend.Smooth` rounds each kink:
+        Distortion band δ (m) over which :class:`~seatopt.physics.backend.Smooth` rounds each kink:
         backbone ramps and steps use width δ in u; the hysteretic ``min`` and the one-sided
         contact clip use width k·δ in force.  A softplus of width w exceeds max(z, 0) by
         w·ln(1 + e^(−|z|/w)) ≤ min(w·ln 2, w·e^(−|z|/w)), and the errors of all primitives

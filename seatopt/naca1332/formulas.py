@@ -12,7 +12,7 @@ consistent, so the report's own units work too):
   :func:`destruction_energy` (Eq. 8b as derived from 8a; the printed 8b has ``m/32`` where
   the derivation gives ``32/m``).
 - Fig. 14: energy absorbed beyond the elastic limit of a measured force–deflection curve,
-  :func:`post_elastic_energy` (and :func:`elastic_limit`), from :mod:`seatopt.statics`.
+  :func:`post_elastic_energy` (and :func:`elastic_limit`), from :mod:`seatopt.physics.statics`.
 - Figs. 6a and 11b: the ratio A_s,max/A_a,max of maximum seat (occupant) deceleration to
   maximum airplane deceleration of a linear seat, for any pulse, :func:`response_ratio`,
   and the closed form for a half-sine, :func:`half_sine_response_ratio`.
@@ -36,11 +36,11 @@ from typing import Any
 
 import numpy as np
 
-from .pulses import Pulse, Record
-from .seats import Elastic
-from .simulate import simulate
-from .statics import elastic_limit, force_deflection, post_elastic_energy
-from .units import G0
+from ..physics.pulses import Pulse, Record
+from ..physics.seats import Elastic
+from ..physics.simulate import simulate
+from ..physics.statics import elastic_limit, force_deflection, post_elastic_energy
+from ..physics.units import G0
 
 __all__ = [
     "natural_frequency",
@@ -795,7 +795,7 @@ def response_ratio(
         ``"srs"``: the two-sided linear oscillator's maximax by :func:`srs` on the pulse
         sampled finely (vectorised over ``f_n``; Fig. 6a is this for a half-sine, Fig. 11b
         for a cycloidal-rise step).  ``"simulate"``: the exact event-driven simulator,
-        :func:`seatopt.simulate.simulate`, with a :class:`seatopt.seats.Elastic` seat of
+        :func:`seatopt.physics.simulate.simulate`, with a :class:`seatopt.seats.Elastic` seat of
         k = (2πf_n)²·m, one f_n at a time.  That seat is one-sided (it cannot pull): it
         equals the linear oscillator until the first separation (and, when damped, until
         its damper would have to pull), so the two methods agree whenever the absolute

@@ -4,7 +4,7 @@
 
 (g_w = g with the occupant's weight on, vertical axis; 0 otherwise).  The force law is
 piecewise linear, so the right-hand side is smooth inside a *mode*: a fixed branch of every
-kink of the law (:class:`seatopt.backend.Frozen`), a fixed loading/unloading state of a
+kink of the law (:class:`seatopt.physics.backend.Frozen`), a fixed loading/unloading state of a
 hysteretic seat, and a time segment between the pulse's corners.  Inside a mode the
 equation is linear with constant coefficients, and every switching function is linear in
 the state: yield, knee and bottoming kinks, contact and separation, loading → unloading
@@ -22,7 +22,7 @@ A mode is propagated in one of two ways (``simulate(method=...)``):
   exact transition matrix exp(Mh), with the exponential's Taylor series as each step's
   dense output (exact to round-off).  The event functions are polynomials on each step:
   steps where a root is possible (by a bound on the polynomial's change) are searched for
-  it without sampling (:func:`seatopt.batch._kernel.first_crossing`), so a root is found
+  it without sampling (:func:`seatopt.physics.batch._kernel.first_crossing`), so a root is found
   even where the function does not change sign over the step (a turning point and back, a
   touch-and-go across a kink), which lets turning points pass without ending the mode.
   The work and viscous dissipation are integrated term by term on the same series.
@@ -554,9 +554,9 @@ def _search(lin: _Linear, starts, evs, direction, events, s_last: float):
 
     Every step's event functions are polynomials (their Taylor series): a step can hold a
     root only where |g(0)| ≤ Σₙ₌₁ |cₙ|, the bound of the change over the step, and only
-    those steps are searched, each by :func:`seatopt.batch._kernel.crossings` (monotone pieces
-    between the roots of the derivatives, no sampling), so a double crossing inside a
-    step is not missed.
+    those steps are searched, each by :func:`seatopt.physics.batch._kernel.crossings`
+    (monotone pieces between the roots of the derivatives, no sampling), so a double
+    crossing inside a step is not missed.
     """
     series = (starts @ lin.by_state).reshape(len(starts), _ORDER + 1, lin.n)
     coef = series @ evs.T  # (steps, N+1, events): the events' Taylor coefficients

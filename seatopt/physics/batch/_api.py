@@ -32,7 +32,7 @@ class BatchResult:
     max_stroke : largest distortion x, m.  stroke_time : when it is reached, s.
     broke, bottomed : bool.  post_elastic_energy : area under the loading curve beyond the
     elastic limit up to the largest distortion reached, J (Fig. 14).
-    dri : the Dynamic Response Index (:mod:`seatopt.dri`), NaN unless asked for.
+    dri : the Dynamic Response Index (:mod:`seatopt.physics.dri`), NaN unless asked for.
     ok : False where a run could not be completed (a chattering kink, a seat that cannot
     carry the weight); its figures are NaN.
     """
