@@ -24,7 +24,7 @@ from seatopt.studies.executor import Executor
 from seatopt.studies.robust import robust_model, robust_study
 
 PROBLEM = "problems/min-peak-transport-80.toml"
-DESIGN = {"longitudinal": {"strength": 13679.764114594185, "natural_frequency": 29.31093784272906}}
+DESIGN = {"longitudinal": {"strength": 14443.1, "natural_frequency": 29.958}}  # the optimum
 SAMPLES = 2000
 TARGET_S = 60.0
 
