@@ -173,15 +173,15 @@ def test_report_figures_load_in_headless_chromium(tmp_path):
 @pytest.mark.slow
 def test_build_report_end_to_end(tmp_path):
     """A small report of a shipped problem: every file written, the page self-contained,
-    the optimum the solver's (15.38 g within the solver's 0.5 % verification tolerance,
-    docs/optimisation.md) and the gap to the limit positive (no seat beats the LP)."""
+    the optimum the solver's (the pinned 16.2346 g of tests/test_shipped.py to its
+    printed digits) and the gap to the limit positive (no seat beats the LP)."""
     out = tmp_path / "r"
     written = report.build_report("problems/min-peak-transport-80.toml", out, points=3)
     names = {p.name for p in written}
     assert {"report.html", "README.md", "pareto.png", "pulses.png", "result.json"} <= names
     _check_self_contained((out / "report.html").read_text())
     md = (out / "README.md").read_text()
-    assert re.search(r"\*\*peak_g = 15\.(3[4-9]|4[0-5]) g\*\*", md)
+    assert re.search(r"\*\*peak_g = 16\.2[3-4]\d* g\*\*", md)  # pinned 16.2346 g
     gap = re.search(r"\| \+(\d+\.\d+) g \(\+", md)
     assert gap and float(gap.group(1)) > 0
     assert not (out / "report.checkpoint.jsonl").exists()

@@ -20,9 +20,18 @@ from ..physics.dri import spine_response
 from ..physics.simulate import simulate
 from .exact import Exact, same_maximum, scenario_pulse
 from .model import Free, LoadCase, Sizing, design_values, seat_mass
-from .transcribe import Scenario, transcribe
+from .transcribe import Scenario, enough_intervals, transcribe
 
-__all__ = ["NLP", "Scen", "CONVERGED", "EPS", "NARROW_ITER", "scenarios", "cuts_differ"]
+__all__ = [
+    "NLP",
+    "Scen",
+    "CONVERGED",
+    "EPS",
+    "NARROW_ITER",
+    "scenarios",
+    "cuts_differ",
+    "relative_size",
+]
 
 
 @dataclass
@@ -555,6 +564,19 @@ def scenarios(problem: Sizing, exact: list[Exact], extra=(), cut=False) -> list[
         if not any(sc.case == i and same_maximum(case, sc.start, start) for sc in out):
             out += _case_scens(i, case, exact[i], start, cut)
     return out
+
+
+def relative_size(problem: Sizing, exact: list[Exact]) -> float:
+    """The size of the NLP from a start's exact runs, in single transcriptions of
+    ``problem.method.intervals``: its scenarios' mesh intervals (every window of every load
+    case at its timings, a later deceleration's flight window doubled, a long record's
+    corners each a node) over that count.  A local solve's cost grows with it."""
+    total = 0
+    for sc in scenarios(problem, exact):
+        pulse = scenario_pulse(problem.load_cases[sc.case], sc.start)
+        corners = sum(sc.t0 < c < sc.t_end for c in pulse.corners())
+        total += enough_intervals(_method(problem, sc).intervals, corners)
+    return total / problem.method.intervals
 
 
 def cuts_differ(exact: list[Exact], scens: list[Scen]) -> bool:

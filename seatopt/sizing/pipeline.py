@@ -37,8 +37,8 @@ from .descent import along, descend, repair, toward
 from .exact import FEASIBLE, exact_row
 from .local import better, from_start, near_optimum
 from .model import Sizing, SizingResult, design_values, free_variables, scaled
+from .nlp import relative_size
 from .screen import screen
-from .transcribe import size_factor
 
 __all__ = ["solve"]
 
@@ -143,11 +143,11 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
     """The best candidate of the local solves from ``seeds`` (every distinct basin, the
     best first) within the time budget.  No basin is skipped for its start's objective: a
     local solve can gain far more in one basin than in another (on cargo 130 ft/s the
-    second basin's start is worse and its optimum 0.18 % better).  The budget is for NLPs
-    of the problem's interval count and grows with the transcription a pulse with many
-    corners needs (:func:`.transcribe.size_factor`: a long sampled record's NLP takes
-    longer than the budget to build)."""
-    budget *= max(size_factor(c.pulse, problem.method.intervals) for c in problem.load_cases)
+    second basin's start is worse and its optimum 0.18 % better).  The budget is for an NLP
+    of one transcription and grows with the NLP's size (:func:`.nlp.relative_size`: load
+    cases, worst timings, a sequence's windows, a long record's corners), so that a larger
+    NLP gets as many iterations as a small one."""
+    budget *= max(relative_size(problem, seeds[0].exact), 1.0)
     deadline = time.process_time() + budget
     best, verdict = None, False
     for k, seed in enumerate(seeds):

@@ -112,16 +112,10 @@ class TrajectoryNLP:
 KINK_ROOM = 4  # force-law kinks a mesh keeps nodes for beside the pulse's corners
 
 
-def _enough(intervals: int, corners: int) -> int:
-    """``intervals``, or more where ``corners`` pulse corners and :data:`KINK_ROOM` kinks
-    would not all be nodes of half the intervals."""
+def enough_intervals(intervals: int, corners: int) -> int:
+    """The intervals :func:`mesh` lays: ``intervals``, or more where ``corners`` pulse
+    corners and :data:`KINK_ROOM` kinks would not all be nodes of half the intervals."""
     return max(intervals, 2 * (corners + 1 + KINK_ROOM))
-
-
-def size_factor(pulse: Pulse, intervals: int) -> float:
-    """How many times ``intervals`` a transcription of the whole pulse has (1 unless its
-    corners need more, :func:`mesh`): the NLP's size, and its cost, scale with it."""
-    return _enough(intervals, len(pulse.corners())) / intervals
 
 
 def mesh(pulse: Pulse, t_end: float, intervals: int, knots=(), t0: float = 0.0) -> np.ndarray:
@@ -140,7 +134,7 @@ def mesh(pulse: Pulse, t_end: float, intervals: int, knots=(), t0: float = 0.0) 
     """
     span = t_end - t0
     corners = [c for c in pulse.corners() if t0 < c < t_end]
-    intervals = _enough(intervals, len(corners))
+    intervals = enough_intervals(intervals, len(corners))
     tol = 1e-3 * span / intervals
     extra = [k for k in knots if t0 < k < t_end]
     kept: list[float] = [t0, t_end]
