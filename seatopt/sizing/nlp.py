@@ -567,16 +567,17 @@ def scenarios(problem: Sizing, exact: list[Exact], extra=(), cut=False) -> list[
 
 
 def relative_size(problem: Sizing, exact: list[Exact]) -> float:
-    """The size of the NLP from a start's exact runs, in single transcriptions of
-    ``problem.method.intervals``: its scenarios' mesh intervals (every window of every load
-    case at its timings, a later deceleration's flight window doubled, a long record's
-    corners each a node) over that count.  A local solve's cost grows with it."""
-    total = 0
-    for sc in scenarios(problem, exact):
-        pulse = scenario_pulse(problem.load_cases[sc.case], sc.start)
-        corners = sum(sc.t0 < c < sc.t_end for c in pulse.corners())
-        total += enough_intervals(_method(problem, sc).intervals, corners)
-    return total / problem.method.intervals
+    """The largest window's transcription in the NLP from a start's exact runs, in single
+    transcriptions of ``problem.method.intervals``: a later deceleration's flight window
+    has twice the intervals, a long record's window one node per corner."""
+    sizes = [_window_intervals(problem, sc) for sc in scenarios(problem, exact)]
+    return max(sizes, default=0) / problem.method.intervals
+
+
+def _window_intervals(problem: Sizing, sc: Scen) -> int:
+    pulse = scenario_pulse(problem.load_cases[sc.case], sc.start)
+    corners = sum(sc.t0 < c < sc.t_end for c in pulse.corners())
+    return enough_intervals(_method(problem, sc).intervals, corners)
 
 
 def cuts_differ(exact: list[Exact], scens: list[Scen]) -> bool:

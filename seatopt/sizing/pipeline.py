@@ -143,10 +143,12 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
     """The best candidate of the local solves from ``seeds`` (every distinct basin, the
     best first) within the time budget.  No basin is skipped for its start's objective: a
     local solve can gain far more in one basin than in another (on cargo 130 ft/s the
-    second basin's start is worse and its optimum 0.18 % better).  The budget is for an NLP
-    of one transcription and grows with the NLP's size (:func:`.nlp.relative_size`: load
-    cases, worst timings, a sequence's windows, a long record's corners), so that a larger
-    NLP gets as many iterations as a small one."""
+    second basin's start is worse and its optimum 0.18 % better).  The budget is for
+    windows of one transcription and grows with the largest window's
+    (:func:`.nlp.relative_size`: a sequence's flight window, a long record's corners).  It
+    does not grow with the number of windows, load cases or timings: over the randomized
+    suite that made the slowest solves two to four times slower and changed two statuses
+    of 60."""
     budget *= max(relative_size(problem, seeds[0].exact), 1.0)
     deadline = time.process_time() + budget
     best, verdict = None, False
