@@ -549,6 +549,9 @@ def build_sizing(problem: SizingProblem):
                 weight=weight,
             )
         )
+    for a in axes:  # an axis no load case loads has nothing to size it
+        if not any(c.axis == a.name for c in cases):
+            raise ValueError(f"axes.{a.name}: no load case loads this axis (give one, or drop it)")
     mm = problem.objective.mass_model
     model = MassModel(mm.base, mm.per_strength, mm.specific_energy, mm.per_stiffness)
     if problem.objective.minimize == "mass" and not model.priced:

@@ -444,6 +444,11 @@ SIZING_EDITS = {
         STROKE + '\nbreak_stroke = "-1 in"',
         ["break_stroke", "'-1 in'", "positive"],
     ),
+    "an axis no load case loads": (
+        STROKE,
+        STROKE + '\n[axes.vertical]\nlaw = "crushable"\ncrush_force = "10 g"',
+        ["axes.vertical", "no load case"],
+    ),
     "crush force on an elastic-plastic seat": (
         STROKE,
         STROKE + '\ncrush_force = "10 g"',
