@@ -39,7 +39,7 @@ def _solve_ivp_run(seat: seats.ElasticPlastic, pulse, t_end: float) -> tuple[flo
     """An elastic–perfectly-plastic seat as a user writes it for solve_ivp: state (x, ẋ, x_p),
     the plastic set x_p growing while the spring force sits at the strength and the seat
     loads; one-sided contact; a terminal event at the break stroke."""
-    k, f_y, m, x_b = seat.k, seat.strength, MASS, seat.break_at
+    k, f_y, m, x_b = seat.stiffness, seat.strength, MASS, seat.break_stroke
 
     def rhs(t, y):
         x, v, xp = y

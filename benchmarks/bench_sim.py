@@ -28,7 +28,7 @@ TARGET_MS = 20.0
 def _seat() -> seats.ElasticPlastic:
     f_d = 28 * G * MASS
     k = seats.stiffness_from_frequency(11.5, MASS)
-    return seats.ElasticPlastic(k=k, strength=f_d, plateau=f_d, break_at=0.3048)
+    return seats.ElasticPlastic(stiffness=k, strength=f_d, plateau=f_d, break_stroke=0.3048)
 
 
 def _timed(seat, pulse, method: str) -> tuple[float, float, object]:

@@ -195,32 +195,32 @@ def build_seat(problem: Problem) -> seats.ForceLaw:
     s, m = problem.seat, problem.occupant.mass
     common = dict(slack=s.slack, damping_ratio=s.damping_ratio)
     if s.law == "elastic":
-        return seats.Elastic(k=_stiffness(s, m, None), **common)
+        return seats.Elastic(stiffness=_stiffness(s, m, None), **common)
     if s.law == "elastic-plastic":
         f_d = _force(s.strength, m, "strength")
         plateau = f_d if s.plateau is None else _force(s.plateau, m, "plateau")
         return seats.ElasticPlastic(
-            k=_stiffness(s, m, f_d),
+            stiffness=_stiffness(s, m, f_d),
             strength=f_d,
             plateau=plateau,
             hardening=s.hardening,
-            break_at=s.break_stroke,
+            break_stroke=s.break_stroke,
             **common,
         )
     if s.law == "duplex":
         if s.soft_stiffness is None:
             raise ValueError("seat.soft_stiffness is required for a duplex seat")
         return seats.Duplex(
-            k1=_stiffness(s, m, None),
+            stiffness=_stiffness(s, m, None),
             preload=_force(s.preload, m, "preload"),
-            k2=s.soft_stiffness,
+            soft_stiffness=s.soft_stiffness,
             **common,
         )
     if s.stroke is None:
         raise ValueError("seat.stroke is required for a crushable absorber")
     k = 1.0e7 if s.stiffness is None and s.natural_frequency is None else _stiffness(s, m, None)
     return seats.Crushable(
-        crush_force=_force(s.crush_force, m, "crush_force"), stroke=s.stroke, k=k, **common
+        crush_force=_force(s.crush_force, m, "crush_force"), stroke=s.stroke, stiffness=k, **common
     )
 
 

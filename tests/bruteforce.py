@@ -105,27 +105,27 @@ def force_law(axis: Axis, values: dict[str, float], mass: float) -> seats.ForceL
     common = dict(slack=axis.slack, damping_ratio=axis.damping_ratio)
     if axis.law == "elastic":
         k = seats.stiffness_from_frequency(p["natural_frequency"], mass)
-        return seats.Elastic(k=k, **common)
+        return seats.Elastic(stiffness=k, **common)
     if axis.law == "elastic-plastic":
         return seats.ElasticPlastic(
-            k=seats.stiffness_from_frequency(p["natural_frequency"], mass),
+            stiffness=seats.stiffness_from_frequency(p["natural_frequency"], mass),
             strength=p["strength"],
             plateau=p.get("plateau", p["strength"]),
             hardening=axis.hardening,
-            break_at=p.get("break_stroke", math.inf),
+            break_stroke=p.get("break_stroke", math.inf),
             **common,
         )
     if axis.law == "duplex":
         return seats.Duplex(
-            k1=seats.stiffness_from_frequency(p["natural_frequency"], mass),
+            stiffness=seats.stiffness_from_frequency(p["natural_frequency"], mass),
             preload=p["preload"],
-            k2=seats.stiffness_from_frequency(p["soft_frequency"], mass),
+            soft_stiffness=seats.stiffness_from_frequency(p["soft_frequency"], mass),
             **common,
         )
     return seats.Crushable(
         crush_force=p["crush_force"],
         stroke=p.get("stroke", axis.stroke_limit),
-        k=axis.stiffness,
+        stiffness=axis.stiffness,
         **common,
     )
 
@@ -183,10 +183,14 @@ def _capacity(axis: Axis, seat: seats.ForceLaw) -> float:
     Otherwise 0.
     """
     if axis.law == "crushable":
-        return seat.crush_force * (seat.stroke - seat.crush_force / seat.k)
+        return seat.crush_force * (seat.stroke - seat.crush_force / seat.stiffness)
     if axis.law == "elastic-plastic":
-        end = seat.break_at if math.isfinite(seat.break_at) else axis.stroke_limit - axis.slack
-        run = max(end - seat.strength / seat.k, 0.0)
+        end = (
+            seat.break_stroke
+            if math.isfinite(seat.break_stroke)
+            else axis.stroke_limit - axis.slack
+        )
+        run = max(end - seat.strength / seat.stiffness, 0.0)
         return seat.plateau * run + 0.5 * seat.hardening * run**2
     return 0.0
 

@@ -93,7 +93,7 @@ def _margins(problem: Sizing, axis: Axis, figs: list[dict]) -> list[float]:
         out.append(1.0 - f["stroke"] / axis.stroke_limit)
         if axis.peak_limit is not None:
             out.append(1.0 - f["peak_g"] * problem.g / axis.peak_limit)
-        x_end = min(getattr(seat, "break_at", math.inf), getattr(seat, "stroke", math.inf))
+        x_end = min(getattr(seat, "break_stroke", math.inf), getattr(seat, "stroke", math.inf))
         if math.isfinite(x_end):  # the run must stay short of breaking or bottoming
             out.append((x_end + axis.slack - f["stroke"]) / axis.stroke_limit)
         out.append(-1.0 if (f["broke"] or f["bottomed"]) else 1.0)

@@ -46,22 +46,30 @@ def random_seat(kind, f_n, strength_g, plateau_frac, hardening_frac, slack, zeta
     """A seat of every force law, sized from the drawn numbers (200 lb occupant)."""
     k = (2 * math.pi * f_n) ** 2 * M
     if kind == "elastic":
-        return Elastic(k=k, slack=slack, damping_ratio=zeta)
+        return Elastic(stiffness=k, slack=slack, damping_ratio=zeta)
     if kind == "plastic":
         f_d = strength_g * G * M
         return ElasticPlastic(
-            k=k,
+            stiffness=k,
             strength=f_d,
             plateau=plateau_frac * f_d,
             hardening=hardening_frac * k,
-            break_at=f_d / k + stroke,
+            break_stroke=f_d / k + stroke,
             slack=slack,
             damping_ratio=zeta,
         )
     if kind == "duplex":
         return Duplex(
-            k1=4 * k, preload=strength_g * G * M * 0.5, k2=k / 4, slack=slack, damping_ratio=zeta
+            stiffness=4 * k,
+            preload=strength_g * G * M * 0.5,
+            soft_stiffness=k / 4,
+            slack=slack,
+            damping_ratio=zeta,
         )
     return Crushable(
-        crush_force=strength_g * G * M, stroke=stroke, k=50 * k, slack=slack, damping_ratio=zeta
+        crush_force=strength_g * G * M,
+        stroke=stroke,
+        stiffness=50 * k,
+        slack=slack,
+        damping_ratio=zeta,
     )

@@ -28,7 +28,7 @@ def _csv(text, read):
 
 
 def _seat():
-    return seats.Elastic(k=1e5)
+    return seats.Elastic(stiffness=1e5)
 
 
 STATIC = "deflection (in), force (lbf)\n"
@@ -42,17 +42,17 @@ CASES = {
         lambda tmp: simulate(_seat(), pulses.half_sine("10 g", "0.1 s"), mass="-1 lb"),
         "mass must be positive",
     ),
-    "stiffness zero": (lambda tmp: seats.Elastic(k=0.0), "stiffness must be positive"),
+    "stiffness zero": (lambda tmp: seats.Elastic(stiffness=0.0), "stiffness must be positive"),
     "stiffness negative": (
-        lambda tmp: seats.ElasticPlastic(k=-1e5, strength=1e4),
+        lambda tmp: seats.ElasticPlastic(stiffness=-1e5, strength=1e4),
         "elastic-plastic seat: stiffness must be positive",
     ),
     "stiffness k2 zero": (
-        lambda tmp: seats.Duplex(k1=1e5, preload=1e3, k2=0.0),
+        lambda tmp: seats.Duplex(stiffness=1e5, preload=1e3, soft_stiffness=0.0),
         "stiffness k2 must be positive",
     ),
     "stiffness nan": (
-        lambda tmp: seats.Crushable(crush_force=1e4, k=float("nan")),
+        lambda tmp: seats.Crushable(crush_force=1e4, stiffness=float("nan")),
         "stiffness must be positive",
     ),
     "frequency zero": (
@@ -94,7 +94,7 @@ CASES = {
         "stroke: '12 kg' has dimension [mass], but a length (m) is expected",
     ),
     "strength in lb": (
-        lambda tmp: seats.ElasticPlastic(k=1e5, strength="2400 lb"),
+        lambda tmp: seats.ElasticPlastic(stiffness=1e5, strength="2400 lb"),
         "strength: '2400 lb' has dimension [mass], but a force (N) is expected "
         "(a pound of force is written 'lbf')",
     ),
@@ -142,19 +142,19 @@ CASES = {
     ),
     # seat law rules
     "plateau above strength": (
-        lambda tmp: seats.ElasticPlastic(k=1e5, strength=1e4, plateau=1.2e4),
+        lambda tmp: seats.ElasticPlastic(stiffness=1e5, strength=1e4, plateau=1.2e4),
         "plateau force 12000 N exceeds the strength 10000 N",
     ),
     "break inside elastic range": (
-        lambda tmp: seats.ElasticPlastic(k=1e5, strength=1e4, break_at=0.05),
+        lambda tmp: seats.ElasticPlastic(stiffness=1e5, strength=1e4, break_stroke=0.05),
         "break stroke 0.05 m must exceed the design distortion x_d = F_d/k = 0.1 m",
     ),
     "hardening not below k": (
-        lambda tmp: seats.ElasticPlastic(k=1e5, strength=1e4, hardening=1e5),
+        lambda tmp: seats.ElasticPlastic(stiffness=1e5, strength=1e4, hardening=1e5),
         "hardening 100000 N/m must be below k",
     ),
     "crush stroke inside onset": (
-        lambda tmp: seats.Crushable(crush_force=1e4, stroke=1e-4, k=1e7),
+        lambda tmp: seats.Crushable(crush_force=1e4, stroke=1e-4, stiffness=1e7),
         "stroke 0.0001 m must exceed the elastic onset",
     ),
     # presets

@@ -152,7 +152,7 @@ def test_short_half_sine_peak_is_the_residual_vibration(f_n, width):
     x_t = a0 / (w**2 - big**2) * (math.sin(big * width) - big / w * math.sin(w * width))
     v_t = a0 / (w**2 - big**2) * (big * math.cos(big * width) - big * math.cos(w * width))
     amplitude = math.hypot(x_t, v_t / w)
-    res = batch.simulate(Elastic(k=_k(f_n)), pulses.half_sine(a0, width), mass=M)
+    res = batch.simulate(Elastic(stiffness=_k(f_n)), pulses.half_sine(a0, width), mass=M)
     assert float(res.max_stroke) == pytest.approx(amplitude, rel=1e-12)
     assert float(res.peak) == pytest.approx(w**2 * amplitude, rel=1e-12)
 
@@ -162,7 +162,9 @@ def test_slack_under_a_constant_deceleration():
     free fall through the slack plus the spring; a 1e-7 s rise changes it by (ω·1e-7)²)."""
     a0, s, f_n = 10 * G, 0.0762, 17.0
     w = 2 * math.pi * f_n
-    res = batch.simulate(Elastic(k=_k(f_n), slack=s), pulses.trapezoid(a0, 1e-7, 2.0), mass=M)
+    res = batch.simulate(
+        Elastic(stiffness=_k(f_n), slack=s), pulses.trapezoid(a0, 1e-7, 2.0), mass=M
+    )
     assert float(res.peak) == pytest.approx(a0 * (1 + math.sqrt(1 + 2 * s * w**2 / a0)), rel=1e-9)
 
 
@@ -172,9 +174,9 @@ def test_velocity_step_into_a_crushable_absorber():
     (A kink is located a hair past its switching surface, 1e-12 of the state's terms, as in
     the reference: the peak at the crush kink may exceed F_c by k·1e-12·x_c.)"""
     f_c, dv = 20 * G * M, 9.0
-    seat = Crushable(crush_force=f_c, stroke=0.3, k=2e7)
+    seat = Crushable(crush_force=f_c, stroke=0.3, stiffness=2e7)
     res = batch.simulate(seat, QUIET, mass=M, v0=dv)
-    x_c = f_c / seat.k
+    x_c = f_c / seat.stiffness
     expected = x_c + (0.5 * M * dv**2 - 0.5 * f_c * x_c) / f_c
     assert float(res.max_stroke) == pytest.approx(expected, rel=1e-12)
     assert float(res.peak) == pytest.approx(f_c / M, rel=1e-11)
@@ -185,8 +187,8 @@ def test_velocity_step_into_a_crushable_absorber():
 def test_velocity_step_beyond_the_crush_stroke_bottoms():
     """Kinetic energy above the absorber's capacity ½F_c x_c + F_c(S − x_c): it bottoms."""
     f_c = 20 * G * M
-    seat = Crushable(crush_force=f_c, stroke=0.1, k=2e7)
-    capacity = 0.5 * f_c * f_c / seat.k + f_c * (0.1 - f_c / seat.k)
+    seat = Crushable(crush_force=f_c, stroke=0.1, stiffness=2e7)
+    capacity = 0.5 * f_c * f_c / seat.stiffness + f_c * (0.1 - f_c / seat.stiffness)
     res = batch.simulate(seat, QUIET, mass=M, v0=math.sqrt(2 * capacity / M) * 1.1)
     assert bool(res.bottomed) and float(res.peak) > f_c / M
 
@@ -195,7 +197,7 @@ def test_velocity_step_beyond_the_crush_stroke_bottoms():
 def test_break_exactly_at_the_energy_capacity(margin, breaks):
     """A velocity step: the seat breaks iff ½mΔV² exceeds ∫₀^x_b F dx = ½F_d x_d + F_d(x_b − x_d)
     (flat plateau); below it the stroke is x_d + (½mΔV² − ½F_d x_d)/F_d."""
-    seat = ElasticPlastic(k=_k(10), strength=9 * G * M, break_at=0.3048)
+    seat = ElasticPlastic(stiffness=_k(10), strength=9 * G * M, break_stroke=0.3048)
     f_d, x_d = seat.strength, seat.elastic_limit
     capacity = 0.5 * f_d * x_d + f_d * (0.3048 - x_d)
     dv = math.sqrt(2 * margin * capacity / M)
@@ -209,7 +211,7 @@ def test_velocity_step_into_a_duplex_seat():
     """Elastic duplex seat (k₁ to the preload P, then k₂): the largest distortion solves
     ½mΔV² = ½P x_k + P(x − x_k) + ½k₂(x − x_k)², x_k = P/k₁, and the peak is F(x)/m."""
     k1, k2, p = _k(20), _k(5), 12 * G * M
-    seat = Duplex(k1=k1, preload=p, k2=k2)
+    seat = Duplex(stiffness=k1, preload=p, soft_stiffness=k2)
     dv = 7.0
     x_k = p / k1
     energy = 0.5 * M * dv**2 - 0.5 * p * x_k
@@ -228,7 +230,7 @@ def test_damped_velocity_step_stroke():
     wd = w * math.sqrt(1 - zeta**2)
     t_star = math.atan2(wd, zeta * w) / wd
     x_star = dv / wd * math.exp(-zeta * w * t_star) * math.sin(wd * t_star)
-    res = batch.simulate(Elastic(k=_k(f_n), damping_ratio=zeta), QUIET, mass=M, v0=dv)
+    res = batch.simulate(Elastic(stiffness=_k(f_n), damping_ratio=zeta), QUIET, mass=M, v0=dv)
     assert float(res.max_stroke) == pytest.approx(x_star, rel=1e-12)
 
     def accel(t):  # (kx + cẋ)/m = ω²x + 2ζωẋ
@@ -252,7 +254,7 @@ def test_dri_of_the_weight_alone():
     from rest with a step of g: δ_max = (g/ω²)(1 + exp(−πζ/√(1 − ζ²))), so DRI = 1 +
     exp(−πζ/√(1 − ζ²)) (its first maximum, at π/ω_d, inside the run)."""
     pulse = pulses.half_sine(1e-9 * G, 0.2)
-    res = batch.simulate(Elastic(k=_k(12)), pulse, mass=M, weight=True, dri=True)
+    res = batch.simulate(Elastic(stiffness=_k(12)), pulse, mass=M, weight=True, dri=True)
     expected = 1 + math.exp(-math.pi * ZETA / math.sqrt(1 - ZETA**2))
     assert float(res.dri) == pytest.approx(expected, rel=1e-8)
     assert float(res.peak_g) == pytest.approx(1.0, rel=1e-8)
@@ -264,9 +266,12 @@ def test_dri_of_the_weight_alone():
     "seat, pulse",
     [
         (Crushable(crush_force=14 * G * 77.0, stroke=0.3), pulses.cfr_562(27, 1)),
-        (Elastic(k=(2 * math.pi * 12) ** 2 * 77.0, damping_ratio=0.1), pulses.cfr_562(25, 1)),
         (
-            ElasticPlastic(k=(2 * math.pi * 15) ** 2 * 77.0, strength=16 * G * 77.0),
+            Elastic(stiffness=(2 * math.pi * 12) ** 2 * 77.0, damping_ratio=0.1),
+            pulses.cfr_562(25, 1),
+        ),
+        (
+            ElasticPlastic(stiffness=(2 * math.pi * 15) ** 2 * 77.0, strength=16 * G * 77.0),
             pulses.half_sine(20 * G, 0.05),
         ),
     ],
@@ -287,7 +292,7 @@ def test_dri_matches_the_spine_filter_on_a_fine_trajectory(seat, pulse, weight):
 
 def test_broadcasting_seats_against_pulses():
     """seats[:, None] against pulses gives the grid of every pair, each equal to its own run."""
-    seats_ = [Elastic(k=_k(f)) for f in (6.0, 11.5, 18.0)]
+    seats_ = [Elastic(stiffness=_k(f)) for f in (6.0, 11.5, 18.0)]
     pulses_ = [pulses.table_i("transport", v) for v in (50, 80)]
     res = batch.simulate(np.array(seats_, dtype=object)[:, None], pulses_, mass=M)
     assert res.peak.shape == (3, 2)
@@ -297,8 +302,12 @@ def test_broadcasting_seats_against_pulses():
 
 
 def test_masses_broadcast_and_strings_parse():
-    res = batch.simulate(Elastic(k=_k(10)), pulses.half_sine(10 * G, 0.05), mass=["170 lb", 90.0])
-    one = batch.simulate(Elastic(k=_k(10)), pulses.half_sine(10 * G, 0.05), mass=170 * 0.45359237)
+    res = batch.simulate(
+        Elastic(stiffness=_k(10)), pulses.half_sine(10 * G, 0.05), mass=["170 lb", 90.0]
+    )
+    one = batch.simulate(
+        Elastic(stiffness=_k(10)), pulses.half_sine(10 * G, 0.05), mass=170 * 0.45359237
+    )
     assert res.peak.shape == (2,) and res.peak[0] == float(one.peak)
 
 
@@ -306,9 +315,9 @@ def test_masses_broadcast_and_strings_parse():
     "kwargs, match",
     [
         (dict(seats="a seat", pulses=QUIET), "force law"),
-        (dict(seats=Elastic(k=1e5), pulses="a pulse"), "seatopt.pulses"),
-        (dict(seats=Elastic(k=1e5), pulses=QUIET, mass=-1.0), "mass must be positive"),
-        (dict(seats=Elastic(k=1e5), pulses=QUIET, v0=math.nan), "v0 must be finite"),
+        (dict(seats=Elastic(stiffness=1e5), pulses="a pulse"), "seatopt.pulses"),
+        (dict(seats=Elastic(stiffness=1e5), pulses=QUIET, mass=-1.0), "mass must be positive"),
+        (dict(seats=Elastic(stiffness=1e5), pulses=QUIET, v0=math.nan), "v0 must be finite"),
     ],
 )
 def test_bad_input_is_refused(kwargs, match):
@@ -319,7 +328,7 @@ def test_bad_input_is_refused(kwargs, match):
 def test_sweep_equals_runs_of_the_moved_pulse():
     """Moving the secondary inside the kernel equals building the moved pulse (to the
     round-off of the moved phase, −Ω·start computed two ways)."""
-    seat = ElasticPlastic(k=_k(11.5), strength=28 * G * M, break_at=0.3048)
+    seat = ElasticPlastic(stiffness=_k(11.5), strength=28 * G * M, break_stroke=0.3048)
     pulse = pulses.table_i("transport", 80, shape="cycloidal")
     starts = np.array([0.0, 0.031, 0.1, 0.17])
     res = batch.sweep(seat, pulse, starts, mass=M)
@@ -332,10 +341,18 @@ def test_sweep_equals_runs_of_the_moved_pulse():
 # --------------------------------------------------------------------------- worst timing
 
 _WORST_CASES = [
-    ("transport", 180, ElasticPlastic(k=_k(20), strength=24.4 * G * 77.1, break_at=1.0)),
-    ("transport", 80, ElasticPlastic(k=_k(11.5), strength=28 * G * M, break_at=0.3048)),
-    ("cargo", 130, ElasticPlastic(k=_k(7), strength=12 * G * M, plateau=10 * G * M)),
-    ("transport", 50, Elastic(k=_k(14), damping_ratio=0.05)),
+    (
+        "transport",
+        180,
+        ElasticPlastic(stiffness=_k(20), strength=24.4 * G * 77.1, break_stroke=1.0),
+    ),
+    (
+        "transport",
+        80,
+        ElasticPlastic(stiffness=_k(11.5), strength=28 * G * M, break_stroke=0.3048),
+    ),
+    ("cargo", 130, ElasticPlastic(stiffness=_k(7), strength=12 * G * M, plateau=10 * G * M)),
+    ("transport", 50, Elastic(stiffness=_k(14), damping_ratio=0.05)),
 ]
 
 
@@ -364,7 +381,7 @@ def test_worst_case_of_the_solver_issue_design():
     170 lb, plateau = strength, 20 Hz, 24.37 g): a start between two of those samples,
     19.5 ms, strokes 320 mm.  The true worst start strokes at least that."""
     m = 170 * 0.45359237
-    seat = ElasticPlastic(k=(2 * math.pi * 20) ** 2 * m, strength=24.37 * G * m)
+    seat = ElasticPlastic(stiffness=(2 * math.pi * 20) ** 2 * m, strength=24.37 * G * m)
     pulse = pulses.table_i("transport", 180)
     at_sample = simulate(seat, pulse.with_secondary_start(0.0195), mass=m).max_stroke
     found = batch.worst_case(seat, pulse, mass=m, of=("stroke",))
@@ -374,7 +391,7 @@ def test_worst_case_of_the_solver_issue_design():
 
 def test_two_secondaries_joint_worst_start():
     """With two secondaries the joint worst pair is no lower than a 200 × 200 brute grid."""
-    seat = ElasticPlastic(k=_k(12), strength=22 * G * M)
+    seat = ElasticPlastic(stiffness=_k(12), strength=22 * G * M)
     base = pulses.trapezoid(15 * G, 0.04, 0.12)
     pulse = pulses.composite(base, pulses.half_sine(8 * G, 0.03), pulses.half_sine(6 * G, 0.02))
     (lo1, hi1), (lo2, hi2) = pulse.secondary_window(0), pulse.secondary_window(1)
@@ -390,6 +407,6 @@ def test_two_secondaries_joint_worst_start():
 
 def test_worst_case_refuses_a_pulse_without_secondaries():
     with pytest.raises(ValueError, match="composite with secondaries"):
-        batch.worst_case(Elastic(k=1e5), pulses.half_sine(10 * G, 0.05))
+        batch.worst_case(Elastic(stiffness=1e5), pulses.half_sine(10 * G, 0.05))
     with pytest.raises(ValueError, match="figures must be among"):
-        batch.worst_case(Elastic(k=1e5), pulses.table_i("transport", 80), of=("energy",))
+        batch.worst_case(Elastic(stiffness=1e5), pulses.table_i("transport", 80), of=("energy",))

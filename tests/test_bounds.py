@@ -188,10 +188,10 @@ def _seat(kind: str, level_g: float, f_n: float, mass: float):
     k = seats.stiffness_from_frequency(f_n, mass)
     force = level_g * G_STD * mass
     if kind == "elastic":
-        return seats.Elastic(k=k)
+        return seats.Elastic(stiffness=k)
     if kind == "plastic":
-        return seats.ElasticPlastic(k=k, strength=force, plateau=0.8 * force)
-    return seats.Crushable(crush_force=force, stroke=0.3, k=50 * k)
+        return seats.ElasticPlastic(stiffness=k, strength=force, plateau=0.8 * force)
+    return seats.Crushable(crush_force=force, stroke=0.3, stiffness=50 * k)
 
 
 @settings(max_examples=25, derandomize=True, deadline=None)

@@ -84,7 +84,7 @@ def test_vertical_absorber_with_a_dri_limit_against_a_scan():
     pulse = sizing.load_cases[0].pulse
 
     def run(f):
-        seat = seats.Crushable(crush_force=f, stroke=8 * 0.0254, k=1e7)
+        seat = seats.Crushable(crush_force=f, stroke=8 * 0.0254, stiffness=1e7)
         return simulate(seat, pulse, mass=m, weight=True, dt_out=2e-4)
 
     forces = np.linspace(15.0, 20.0, 51) * G * m

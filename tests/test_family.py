@@ -67,7 +67,9 @@ def test_least_peak_within_a_family_is_where_the_stroke_just_fits():
     pulse = pulses.table_i("transport", 80)
 
     def stroke(f):
-        seat = seats.ElasticPlastic(k=seats.stiffness_from_frequency(f, M), strength=fam(f))
+        seat = seats.ElasticPlastic(
+            stiffness=seats.stiffness_from_frequency(f, M), strength=fam(f)
+        )
         return simulate(seat, pulse, mass=M)
 
     lo, hi = 4.0, 28.0

@@ -97,7 +97,7 @@ def test_rectangular_pulse_constant_force_seat_with_elastic_onset():
     p_star = brentq(lambda p: _rect_stroke(p, A_RECT, T_RECT, omega) - S_RECT, 1e-3, A_RECT)
     pulse = pulses.Record(np.array([0.0, T_RECT]), np.array([A_RECT, A_RECT]))
     k = seats.stiffness_from_frequency(FN_RECT, M)
-    tr = simulate(seats.ElasticPlastic(k=k, strength=p_star * M), pulse, mass=M)
+    tr = simulate(seats.ElasticPlastic(stiffness=k, strength=p_star * M), pulse, mass=M)
     assert tr.max_stroke == pytest.approx(S_RECT, rel=1e-6)
     assert tr.peak == pytest.approx(p_star, rel=1e-9)
     ideal = A_RECT**2 * T_RECT**2 / (2 * S_RECT + A_RECT * T_RECT**2)
@@ -227,7 +227,7 @@ def _exact_least_strength(stroke: float) -> float:
     lo, hi = 2.0, 15.0
     while hi - lo > 1e-11:
         mid = 0.5 * (lo + hi)
-        tr = simulate(seats.ElasticPlastic(k=k, strength=mid * G * M), HS, mass=M)
+        tr = simulate(seats.ElasticPlastic(stiffness=k, strength=mid * G * M), HS, mass=M)
         lo, hi = (lo, mid) if tr.max_stroke <= stroke else (mid, hi)
     return hi
 

@@ -22,7 +22,7 @@ def test_shipped_problem_loads_with_units():
     m = 200 * LB
     assert p.occupant.mass == pytest.approx(m, rel=1e-12)
     assert seat.strength == pytest.approx(28 * G * m, rel=1e-12)
-    assert seat.k == pytest.approx((2 * math.pi * 11.5) ** 2 * m, rel=1e-12)
+    assert seat.stiffness == pytest.approx((2 * math.pi * 11.5) ** 2 * m, rel=1e-12)
     assert seat.break_stroke == pytest.approx(0.3048, rel=1e-12)
     assert build_pulse(p).peak == pytest.approx(33 * G, rel=1e-9)  # 18 g + 15 g on the dwell
 

@@ -189,7 +189,7 @@ def _stroke(mass: float) -> float:
     figures for the 200 lb nominal occupant: k = (2π f)² m_nominal, plateau = strength."""
     d = DESIGN["longitudinal"]
     k = (2 * math.pi * d["natural_frequency"]) ** 2 * (200 * LB)
-    seat = seats.ElasticPlastic(k=k, strength=d["strength"], plateau=d["strength"])
+    seat = seats.ElasticPlastic(stiffness=k, strength=d["strength"], plateau=d["strength"])
     return simulate(seat, pulses.table_i("transport", 80), mass=mass).max_stroke
 
 

@@ -33,32 +33,34 @@ XB = 0.2  # m
 def _laws():
     """Each law with a hand-computed table of backbone values (u, F) and its kinks (u)."""
     return {
-        "elastic": (seats.Elastic(k=K), [(0.0, 0.0), (0.01, 2000.0), (0.3, 6.0e4)], [0.0]),
+        "elastic": (seats.Elastic(stiffness=K), [(0.0, 0.0), (0.01, 2000.0), (0.3, 6.0e4)], [0.0]),
         "ep-flat": (
-            seats.ElasticPlastic(k=K, strength=FD),
+            seats.ElasticPlastic(stiffness=K, strength=FD),
             # F = k u to x_d = 0.05, then F_d
             [(0.02, 4000.0), (0.05, FD), (0.07, FD), (0.4, FD)],
             [0.0, 0.05],
         ),
         "ep-drop-hard-break": (
-            seats.ElasticPlastic(k=K, strength=FD, plateau=FP, hardening=H, break_at=XB),
+            seats.ElasticPlastic(
+                stiffness=K, strength=FD, plateau=FP, hardening=H, break_stroke=XB
+            ),
             # beyond x_d: F_p + h (u − x_d): 0.1 -> 8000 + 1000; 0.2 -> 8000 + 3000
             [(0.03, 6000.0), (0.05, FD), (0.1, 9000.0), (0.2, 11000.0)],
             [0.0, 0.05],
         ),
         "ep-hard": (
-            seats.ElasticPlastic(k=K, strength=FD, hardening=H, break_at=XB),
+            seats.ElasticPlastic(stiffness=K, strength=FD, hardening=H, break_stroke=XB),
             [(0.05, FD), (0.15, FD + H * 0.1)],
             [0.0, 0.05],
         ),
         "duplex": (
-            seats.Duplex(k1=K, preload=4000.0, k2=5.0e4),
+            seats.Duplex(stiffness=K, preload=4000.0, soft_stiffness=5.0e4),
             # knee at P/k1 = 0.02; beyond, P + k2 (u − 0.02)
             [(0.01, 2000.0), (0.02, 4000.0), (0.04, 5000.0)],
             [0.0, 0.02],
         ),
         "crushable": (
-            seats.Crushable(crush_force=1.2e4, stroke=0.2, k=1.0e7),
+            seats.Crushable(crush_force=1.2e4, stroke=0.2, stiffness=1.0e7),
             # onset to F_c/k = 1.2 mm, F_c to the stroke, then bottoming with k
             [(6e-4, 6000.0), (0.1, 1.2e4), (0.2, 1.2e4), (0.201, 1.2e4 + 1e4)],
             [0.0, 1.2e-3, 0.2],
@@ -88,7 +90,7 @@ def test_work_is_integral_of_backbone(name):
 
 
 def test_work_by_hand():
-    law = seats.ElasticPlastic(k=K, strength=FD, plateau=FP, hardening=H, break_at=XB)
+    law = seats.ElasticPlastic(stiffness=K, strength=FD, plateau=FP, hardening=H, break_stroke=XB)
     # ½ k x_d² + F_p (u − x_d) + ½ h (u − x_d)² at u = 0.1: 250 + 400 + 25
     assert float(law.work(0.1)) == pytest.approx(675.0, rel=REL)
 
@@ -142,20 +144,20 @@ def test_elastic_laws_unload_on_their_backbone():
 
 
 def test_energy_capacity_by_hand():
-    law = seats.ElasticPlastic(k=K, strength=FD, plateau=FP, hardening=H, break_at=XB)
+    law = seats.ElasticPlastic(stiffness=K, strength=FD, plateau=FP, hardening=H, break_stroke=XB)
     # plateau × (x_b − x_d) + hardening triangle ½ h (x_b − x_d)²: 8000·0.15 + 1e4·0.0225
     assert law.energy_capacity == pytest.approx(1200.0 + 225.0, rel=REL)
-    flat = seats.ElasticPlastic(k=K, strength=FD, break_at=0.3)
+    flat = seats.ElasticPlastic(stiffness=K, strength=FD, break_stroke=0.3)
     assert flat.energy_capacity == pytest.approx(FD * 0.25, rel=REL)
-    assert seats.ElasticPlastic(k=K, strength=FD).energy_capacity == math.inf
-    assert seats.Elastic(k=K).energy_capacity == math.inf
-    crush = seats.Crushable(crush_force=1.2e4, stroke=0.2, k=1e7)
+    assert seats.ElasticPlastic(stiffness=K, strength=FD).energy_capacity == math.inf
+    assert seats.Elastic(stiffness=K).energy_capacity == math.inf
+    crush = seats.Crushable(crush_force=1.2e4, stroke=0.2, stiffness=1e7)
     assert float(crush.post_elastic_energy(0.2)) == pytest.approx(1.2e4 * (0.2 - 1.2e-3), rel=REL)
 
 
 def test_damping_acts_only_in_contact():
     m, zeta = 90.718474, 0.2
-    law = seats.Elastic(k=K, damping_ratio=zeta, slack=0.01)
+    law = seats.Elastic(stiffness=K, damping_ratio=zeta, slack=0.01)
     c = 2 * zeta * math.sqrt(K * m)
     assert law.damping(m) == pytest.approx(c, rel=REL)
     assert law.force(0.03, 1.5, mass=m) == pytest.approx(K * 0.02 + c * 1.5, rel=REL)
@@ -163,7 +165,7 @@ def test_damping_acts_only_in_contact():
     assert law.force(0.03, -100.0, mass=m) == 0.0  # a damper does not pull either
     assert law.force(0.005, 5.0, mass=m) == 0.0  # not in contact
     assert law.contact_labels(m) == ["contact", "damper release"]
-    assert seats.Elastic(k=K).contact_labels(m) == ["contact"]
+    assert seats.Elastic(stiffness=K).contact_labels(m) == ["contact"]
 
 
 def test_stiffness_from_frequency_eq4():
@@ -180,11 +182,11 @@ def test_stiffness_from_frequency_eq4():
 
 
 def test_unit_strings_are_accepted():
-    law = seats.ElasticPlastic(k="5600 lbf/ft", strength="2400 lbf", break_at="12 in")
-    assert law.k == pytest.approx(5600 * LBF / 0.3048, rel=REL)
+    law = seats.ElasticPlastic(stiffness="5600 lbf/ft", strength="2400 lbf", break_stroke="12 in")
+    assert law.stiffness == pytest.approx(5600 * LBF / 0.3048, rel=REL)
     assert law.strength == pytest.approx(2400 * LBF, rel=REL)
-    assert law.break_at == pytest.approx(12 * INCH, rel=REL)
-    c = seats.Crushable(crush_force="20 lbf", stroke="8 in", k=1e5, slack="1 in")
+    assert law.break_stroke == pytest.approx(12 * INCH, rel=REL)
+    c = seats.Crushable(crush_force="20 lbf", stroke="8 in", stiffness=1e5, slack="1 in")
     assert c.stroke == pytest.approx(8 * INCH, rel=REL)
     assert c.slack == pytest.approx(INCH, rel=REL)
 
@@ -259,7 +261,9 @@ def test_smooth_plateau_drop_bound():
 
 
 def test_smooth_duplex_with_stiffening_is_bounded_by_slope_change():
-    law = seats.Duplex(k1=K, preload=4000.0, k2=5 * K)  # slope change 4k at the knee
+    law = seats.Duplex(
+        stiffness=K, preload=4000.0, soft_stiffness=5 * K
+    )  # slope change 4k at the knee
     u = np.linspace(0.0, 0.05, 50001)
     err, _ = _max_err(law, u)
     assert err.max() <= 4 * K * DELTA * LN2 * (1 + 1e-9)
@@ -272,10 +276,22 @@ def test_smooth_duplex_with_stiffening_is_bounded_by_slope_change():
 def test_casadi_equals_numpy_symbolic_strength_and_x():
     x, v, F, xm = ca.SX.sym("x"), ca.SX.sym("v"), ca.SX.sym("F"), ca.SX.sym("xm")
     sym_law = seats.ElasticPlastic(
-        k=K, strength=F, plateau=FP, hardening=H, break_at=XB, damping_ratio=0.1, slack=0.01
+        stiffness=K,
+        strength=F,
+        plateau=FP,
+        hardening=H,
+        break_stroke=XB,
+        damping_ratio=0.1,
+        slack=0.01,
     )
     num_law = seats.ElasticPlastic(
-        k=K, strength=FD, plateau=FP, hardening=H, break_at=XB, damping_ratio=0.1, slack=0.01
+        stiffness=K,
+        strength=FD,
+        plateau=FP,
+        hardening=H,
+        break_stroke=XB,
+        damping_ratio=0.1,
+        slack=0.01,
     )
     m = 80.0
     for ops in (EXACT, Smooth()):
@@ -310,9 +326,9 @@ def test_casadi_equals_numpy_each_law(name):
 def test_casadi_symbolic_stiffness_with_damping():
     # a symbolic k must give a symbolic damping coefficient, not NaN
     k, x, v = ca.SX.sym("k"), ca.SX.sym("x"), ca.SX.sym("v")
-    law = seats.Elastic(k=k, damping_ratio=0.2)
+    law = seats.Elastic(stiffness=k, damping_ratio=0.2)
     f = ca.Function("f", [x, v, k], [law.force(x, v, mass=80.0)])
-    num = seats.Elastic(k=K, damping_ratio=0.2).force(0.03, 1.0, mass=80.0)
+    num = seats.Elastic(stiffness=K, damping_ratio=0.2).force(0.03, 1.0, mass=80.0)
     assert float(f(0.03, 1.0, K)) == pytest.approx(num, rel=1e-12)
     assert num == pytest.approx(K * 0.03 + 0.4 * math.sqrt(K * 80.0), rel=REL)
 
@@ -334,7 +350,7 @@ def test_from_static_test_recovers_law(dx, offset, f_p):
     x, f = _curve(dx, f_p=f_p, offset=offset)
     law = seats.from_static_test(deflection=x, force=f)
     # k: least squares through exact samples on the line -> exact
-    assert law.k == pytest.approx(K, rel=1e-12)
+    assert law.stiffness == pytest.approx(K, rel=1e-12)
     # F_d: the last sample on the line is at most one spacing before x_d (a drop), or on
     # the plateau itself (flat): |F_d − F_d,true| ≤ k·dx
     assert abs(law.strength - FD) <= K * dx
@@ -342,7 +358,7 @@ def test_from_static_test_recovers_law(dx, offset, f_p):
         assert law.strength == pytest.approx(FD, rel=1e-12)
         assert law.elastic_limit == pytest.approx(FD / K, rel=1e-12)
     # break: the first sample after the drop, within one spacing beyond x_b
-    assert XB <= law.break_at <= XB + dx
+    assert XB <= law.break_stroke <= XB + dx
     # plateau: the mean force over [x_d, x_b] of the sampled curve; the trapezoid rule
     # smears the two jumps over one spacing each, ≤ (F_d/2 + F_p/2)·dx of area over a
     # stroke of about x_b − x_d = 0.15 m: ≤ F_d·dx/(x_b − x_d − dx)
@@ -358,9 +374,9 @@ def test_from_static_test_csv_in_lbf(write_csv):
         f"{a:.10g}, {b:.10g}\n" for a, b in zip(xs, fs, strict=True)
     )
     law = seats.from_static_test(write_csv(text))
-    assert law.k == pytest.approx(1000 * LBF / INCH, rel=1e-9)
+    assert law.stiffness == pytest.approx(1000 * LBF / INCH, rel=1e-9)
     assert law.strength == pytest.approx(2000 * LBF, rel=1e-9)  # x = 2 in is a sample
-    assert 8 * INCH <= law.break_at <= (8 + dx) * INCH * (1 + 1e-9)
+    assert 8 * INCH <= law.break_stroke <= (8 + dx) * INCH * (1 + 1e-9)
     assert abs(law.plateau - 1500 * LBF) <= 2000 * LBF * dx / (6 - dx)
 
 
@@ -388,15 +404,60 @@ def test_symbolic_ramp_derivatives_are_exact_zero_or_one_far_from_the_kink():
 
 
 @pytest.mark.parametrize(
+    ("law", "given", "missing"),
+    [
+        (seats.ElasticPlastic, {"stiffness": 1e5}, "strength"),
+        (seats.Duplex, {"stiffness": 1e5, "preload": 1e3}, "soft_stiffness"),
+        (seats.Crushable, {}, "crush_force"),
+    ],
+)
+def test_a_force_law_without_its_required_parameters_is_refused(law, given, missing):
+    """A seat with a required parameter missing is an error, never a 1 N/m stand-in."""
+    with pytest.raises(TypeError, match=missing):
+        law(**given)
+
+
+@pytest.mark.parametrize(
     ("law", "given"),
     [
         (seats.Elastic, {}),
-        (seats.ElasticPlastic, {"k": 1e5}),
-        (seats.Duplex, {"k1": 1e5, "preload": 1e3}),
-        (seats.Crushable, {}),
+        (seats.ElasticPlastic, {"strength": 1e3}),
+        (seats.Duplex, {"preload": 1e3, "soft_stiffness": 1e4}),
     ],
 )
-def test_a_force_law_without_its_required_parameters_is_refused(law, given):
-    """A seat with a required parameter missing is an error, never a 1 N/m stand-in."""
-    with pytest.raises(TypeError, match="missing"):
+def test_a_law_without_stiffness_or_natural_frequency_is_refused(law, given):
+    """The stiffness has no default on a structural seat: neither it nor f_n is an error."""
+    with pytest.raises(ValueError, match="stiffness .*natural_frequency.* is required"):
         law(**given)
+
+
+def test_natural_frequency_with_mass_gives_the_stiffness_of_eq_4():
+    """k = (2π f_n)² m (Eq. 4): 10 Hz with 200 lb (90.718474 kg) is 358,142 N/m.
+
+    (2π·10)² = 3947.8418; times 90.718474 kg = 358,142.2 N/m, by hand.
+    """
+    law = seats.ElasticPlastic(strength="2000 lbf", natural_frequency="10 Hz", mass="200 lb")
+    assert law.stiffness == pytest.approx((2 * math.pi * 10) ** 2 * 90.718474, rel=1e-12)
+    assert law.stiffness == pytest.approx(358142.2, rel=1e-6)
+    crush = seats.Crushable(crush_force=2e4, natural_frequency=30.0, mass=80.0)
+    assert crush.stiffness == pytest.approx((2 * math.pi * 30) ** 2 * 80.0, rel=1e-12)
+
+
+@pytest.mark.parametrize(
+    ("given", "rule"),
+    [
+        ({"stiffness": 1e5, "natural_frequency": 10.0, "mass": 90.0}, "not both"),
+        ({"natural_frequency": 10.0}, "given together"),
+        ({"mass": 90.0}, "given together"),
+    ],
+)
+def test_stiffness_and_natural_frequency_are_alternatives(given, rule):
+    """Exactly one of a stiffness or a natural frequency with its mass defines k."""
+    with pytest.raises(ValueError, match=rule):
+        seats.Elastic(**given)
+
+
+def test_force_laws_are_built_by_keyword_only():
+    """Positional arguments would silently swap strength and stiffness: they are refused."""
+    with pytest.raises(TypeError):
+        seats.ElasticPlastic(1e5, 1e3)  # type: ignore[misc]

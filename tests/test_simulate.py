@@ -38,7 +38,7 @@ def test_half_sine_matches_duhamel(f_n, width):
     """
     a0 = 15 * G
     w, big = 2 * math.pi * f_n, math.pi / width
-    tr = simulate(Elastic(k=_k(f_n)), pulses.half_sine(a0, width), mass=M)
+    tr = simulate(Elastic(stiffness=_k(f_n)), pulses.half_sine(a0, width), mass=M)
 
     def exact(t):
         t = np.asarray(t)
@@ -68,7 +68,7 @@ def test_cycloidal_step_matches_duhamel(f_n, rise):
     a0 = 18 * G
     w, big = 2 * math.pi * f_n, 2 * math.pi / rise
     pulse = pulses.trapezoid(a0, rise, dwell=2.0, shape="cycloidal")
-    tr = simulate(Elastic(k=_k(f_n)), pulse, mass=M, t_end=rise + 0.5)
+    tr = simulate(Elastic(stiffness=_k(f_n)), pulse, mass=M, t_end=rise + 0.5)
     c2 = -(a0 / rise) * (1 / w**2 - 1 / (w**2 - big**2)) / w
 
     def rise_part(t):
@@ -98,7 +98,7 @@ def test_slack_with_constant_deceleration():
     a0, s, f_n = 10 * G, 0.0762, 17.0
     w = 2 * math.pi * f_n
     pulse = pulses.trapezoid(a0, 1e-7, dwell=2.0)
-    tr = simulate(Elastic(k=_k(f_n), slack=s), pulse, mass=M, t_end=0.4)
+    tr = simulate(Elastic(stiffness=_k(f_n), slack=s), pulse, mass=M, t_end=0.4)
     expected = a0 * (1 + math.sqrt(1 + 2 * s * w**2 / a0))
     assert tr.peak == pytest.approx(expected, rel=1e-6)
     assert tr.events[0].kind == "contact"
@@ -111,10 +111,10 @@ def test_velocity_step_into_crushable_absorber():
     S = x_c + (½mΔV² − ½F_c x_c)/F_c with x_c = F_c/k, and the force never exceeds F_c.
     """
     f_c, dv = 20 * G * M, 9.0
-    seat = Crushable(crush_force=f_c, stroke=0.3, k=2e7)
+    seat = Crushable(crush_force=f_c, stroke=0.3, stiffness=2e7)
     quiet = pulses.Record(np.array([0.0, 1.0]), np.array([0.0, 0.0]))
     tr = simulate(seat, quiet, mass=M, v0=dv, t_end=0.5)
-    x_c = f_c / seat.k
+    x_c = f_c / seat.stiffness
     expected = x_c + (0.5 * M * dv**2 - 0.5 * f_c * x_c) / f_c
     assert tr.max_stroke == pytest.approx(expected, rel=1e-9)
     assert tr.peak == pytest.approx(f_c / M, rel=1e-9)
@@ -124,7 +124,7 @@ def test_velocity_step_into_crushable_absorber():
 
 def test_break_ends_the_run_at_the_break_stroke():
     """Energy beyond capacity: a 1 ft-stroke seat hit by ΔV well over √(2·capacity/m) breaks."""
-    seat = ElasticPlastic(k=_k(10), strength=9 * G * M, break_at=0.3048)
+    seat = ElasticPlastic(stiffness=_k(10), strength=9 * G * M, break_stroke=0.3048)
     quiet = pulses.Record(np.array([0.0, 1.0]), np.array([0.0, 0.0]))
     capacity = seat.energy_capacity + 0.5 * seat.strength * seat.elastic_limit
     dv = 1.5 * math.sqrt(2 * capacity / M)
@@ -138,7 +138,7 @@ def test_weight_at_rest_stays_at_static_equilibrium():
     """With weight and no pulse the occupant sits still at x₀ = mg/k reading exactly 1 g."""
     k = _k(8)
     quiet = pulses.Record(np.array([0.0, 1.0]), np.array([0.0, 0.0]))
-    tr = simulate(Elastic(k=k), quiet, mass=M, weight=True, t_end=0.5)
+    tr = simulate(Elastic(stiffness=k), quiet, mass=M, weight=True, t_end=0.5)
     assert np.allclose(tr.x, M * G / k, rtol=1e-9)
     assert np.allclose(tr.occupant, G, rtol=1e-9)
 
@@ -147,7 +147,9 @@ def test_second_deceleration_meets_the_permanent_set():
     """Two decelerations in sequence: the seat yields in the first, unloads with a permanent
     set, and reloads along its elastic line in the second; the distortion memory never
     decreases and the plastic work only grows."""
-    seat = ElasticPlastic(k=_k(11.5), strength=26 * G * M, plateau=22 * G * M, break_at=0.6)
+    seat = ElasticPlastic(
+        stiffness=_k(11.5), strength=26 * G * M, plateau=22 * G * M, break_stroke=0.6
+    )
     first = pulses.table_i("transport", 80)
     second = pulses.table_i("transport", 80, deceleration="second")
     tr = simulate(seat, pulses.sequence(first, second, gap=0.3), mass=M)

@@ -189,7 +189,7 @@ def test_turning_point_inside_one_step_is_found():
     dip = 2 * math.sqrt(a1 * a1 - 4 * a2 * a0) / (2 * a2)
     assert dip < 0.2 / 8 / 5  # well inside one step (the rise segment over 8 steps)
 
-    seat = Crushable(crush_force=f_c, stroke=1.0, k=k)
+    seat = Crushable(crush_force=f_c, stroke=1.0, stiffness=k)
     tr = simulate(seat, pulse, mass=M, v0=v0, t_end=0.2)
     kinds = [e.kind for e in tr.events]
     assert kinds[:4] == ["contact", "crush", "unloading", "reloading"]
@@ -199,7 +199,7 @@ def test_turning_point_inside_one_step_is_found():
 
 def test_unknown_method_is_refused():
     with pytest.raises(ValueError, match="method must be one of"):
-        simulate(Elastic(k=_k(10)), pulses.half_sine("10 g", "0.1 s"), method="euler")
+        simulate(Elastic(stiffness=_k(10)), pulses.half_sine("10 g", "0.1 s"), method="euler")
 
 
 # ------------------------------------------------------------------------- long records
@@ -214,10 +214,16 @@ def _long_record(n: int, start: float = 0.0) -> pulses.Record:
 
 
 _RECORD_SEATS = {
-    "elastic-plastic": (ElasticPlastic(k=_k(11.5), strength=18 * G * M, break_at=0.3), False),
-    "damped, weight": (Elastic(k=_k(9.0), damping_ratio=0.3), True),
-    "stiff crushable": (Crushable(crush_force=15 * G * M, stroke=0.1, k=5e7), False),
-    "duplex, slack": (Duplex(k1=_k(20), preload=6 * G * M, k2=_k(5), slack=0.01), False),
+    "elastic-plastic": (
+        ElasticPlastic(stiffness=_k(11.5), strength=18 * G * M, break_stroke=0.3),
+        False,
+    ),
+    "damped, weight": (Elastic(stiffness=_k(9.0), damping_ratio=0.3), True),
+    "stiff crushable": (Crushable(crush_force=15 * G * M, stroke=0.1, stiffness=5e7), False),
+    "duplex, slack": (
+        Duplex(stiffness=_k(20), preload=6 * G * M, soft_stiffness=_k(5), slack=0.01),
+        False,
+    ),
 }
 
 
@@ -257,7 +263,7 @@ def test_unevenly_sampled_long_record_is_integrated_numerically():
     t = rec.time.copy()
     t[1:-1] += 0.2 * np.diff(t)[:-1] * np.sin(np.arange(t.size - 2.0))  # jitter
     uneven = pulses.Record(t, np.asarray(rec(t)))
-    seat = ElasticPlastic(k=_k(11.5), strength=18 * G * M, break_at=0.3)
+    seat = ElasticPlastic(stiffness=_k(11.5), strength=18 * G * M, break_stroke=0.3)
     a = simulate(seat, uneven, mass=M)
     b = simulate(seat, uneven, mass=M, method="dop853")
     assert a.peak == b.peak and a.max_stroke == b.max_stroke  # the same integration
@@ -270,6 +276,6 @@ def test_resonant_half_sine_matches_duhamel():
     special case: agreement to 1e-12 of max|x| (observed 3e-16)."""
     a0, w = 10 * G, 2 * math.pi * 10.0
     width = math.pi / w
-    tr = simulate(Elastic(k=w * w * M), pulses.half_sine(a0, width), mass=M, t_end=width)
+    tr = simulate(Elastic(stiffness=w * w * M), pulses.half_sine(a0, width), mass=M, t_end=width)
     exact = a0 / (2 * w * w) * (np.sin(w * tr.t) - w * tr.t * np.cos(w * tr.t))
     assert np.max(np.abs(tr.x - exact)) <= 1e-12 * np.max(np.abs(exact))

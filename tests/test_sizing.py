@@ -16,8 +16,8 @@ M, G = 90.718474, 9.80665
 @pytest.mark.parametrize(
     "make",
     [
-        lambda f, x: seats.Crushable(crush_force=f, stroke=x, k=1e7),
-        lambda f, x: seats.ElasticPlastic(k=3e6, strength=f, break_at=x),
+        lambda f, x: seats.Crushable(crush_force=f, stroke=x, stiffness=1e7),
+        lambda f, x: seats.ElasticPlastic(stiffness=3e6, strength=f, break_stroke=x),
     ],
 )
 def test_post_elastic_energy_is_the_same_on_casadi_symbols(make):

@@ -45,7 +45,7 @@ def test_srs_matches_exact_simulator_over_sweep():
     spectrum = fm.srs(rec, freqs)
     exact = np.empty_like(freqs)
     for i, f in enumerate(freqs):
-        run = simulate(Elastic(k=(2 * math.pi * f) ** 2), rec, mass=1.0)
+        run = simulate(Elastic(stiffness=(2 * math.pi * f) ** 2), rec, mass=1.0)
         separations = [e.t for e in run.events if e.kind == "separation"]
         assert all(t > run.peak_time for t in separations), f
         exact[i] = run.peak

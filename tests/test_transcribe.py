@@ -34,7 +34,7 @@ def _node_error(method) -> float:
     k·δ·ln 2 ≈ 2e-5 N: far below the discretisation errors measured here.  The horizon
     (0.07 s) ends before the first separation, where a one-sided seat stops being linear.
     """
-    seat = seats.Elastic(k=(2 * math.pi * F_N) ** 2 * M, smoothing=1e-10)
+    seat = seats.Elastic(stiffness=(2 * math.pi * F_N) ** 2 * M, smoothing=1e-10)
     sc = Scenario(pulses.HalfSine(A0, WIDTH), M, False, 0.07, 0.05, 1.0)
     tr = transcribe(seat, sc, method)
     t_fine = np.linspace(0, 0.07, 7001)
@@ -88,7 +88,7 @@ def test_chained_windows_with_a_moving_cut_follow_one_trajectory():
     at 50 ms, is a fixed window boundary).  Tolerance: the single window's own bound at a
     comparable mesh (test_grid_convergence_order: 5e-8 m at 56 intervals; here 3 × 28).
     """
-    seat = seats.Elastic(k=(2 * math.pi * F_N) ** 2 * M, smoothing=1e-10)
+    seat = seats.Elastic(stiffness=(2 * math.pi * F_N) ** 2 * M, smoothing=1e-10)
     pulse = pulses.HalfSine(A0, WIDTH)
     t_ref, t_cut = 0.03, 0.031
     cut = ca.MX.sym("t_cut")
@@ -129,13 +129,17 @@ def test_settled_trajectory_is_the_joint_newton_solution(method):
     transport 80 ft/s pulse: the nonlinear case the solver settles its starts on."""
     theta = ca.SX.sym("theta")
     k = (2 * math.pi * 12.0) ** 2 * M
-    seat = seats.ElasticPlastic(k=k, strength=theta, smoothing=1e-4)
+    seat = seats.ElasticPlastic(stiffness=k, strength=theta, smoothing=1e-4)
     pulse = pulses.table_i("transport", 80)
     sc = Scenario(pulse, M, False, 0.12, 0.3048, pulse.delta_v)
     strength = 14.0 * G * M
     tr = transcribe(seat, sc, method, (theta, ca.MX(strength)))
     exact = simulate(
-        seats.ElasticPlastic(k=k, strength=strength), pulse, mass=M, t_end=0.12, dt_out=1e-4
+        seats.ElasticPlastic(stiffness=k, strength=strength),
+        pulse,
+        mass=M,
+        t_end=0.12,
+        dt_out=1e-4,
     )
     w0 = tr.guess(exact.t, exact.x, exact.v)
     inputs = ca.Function("inputs", [tr.w], [ca.MX(x) for x in tr.inputs])(w0)

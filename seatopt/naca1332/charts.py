@@ -106,7 +106,7 @@ def slack_step_ratio(f_n: Any, slack: float, amplitude: float) -> np.ndarray:
 def slack_ratio(f_n: float, slack: float, pulse: pulses.Pulse) -> float:
     """Simulated A_s,max/A_a,max of an elastic seat with slack (exact simulator, Fig. 28)."""
     k = seats.stiffness_from_frequency(f_n, MASS)
-    tr = simulate(seats.Elastic(k=k, slack=slack), pulse, mass=MASS, g=G)
+    tr = simulate(seats.Elastic(stiffness=k, slack=slack), pulse, mass=MASS, g=G)
     return tr.peak / pulse.peak
 
 
@@ -701,7 +701,9 @@ def chart_9() -> _Chart:
     for ax, dv, name in zip(axes, (25, 120), ("(a) short pulse", "(b) long pulse"), strict=True):
         width = math.pi * dv * FT / (2 * 10 * G)
         p = pulses.HalfSine(10 * G, width)
-        tr = simulate(seats.Elastic(k=k), p, mass=MASS, g=G, t_end=width + 0.1, dt_out=width / 400)
+        tr = simulate(
+            seats.Elastic(stiffness=k), p, mass=MASS, g=G, t_end=width + 0.1, dt_out=width / 400
+        )
         ax.plot(tr.t, tr.floor / G, "0.4", lw=1.5, label="airplane (floor)")
         ax.plot(tr.t, tr.occupant / G, "C3", lw=1.8, label="seat (passenger)")
         ax.plot(tr.peak_time, tr.peak_g, "C3o", label=f"seat peak {tr.peak_g:.1f} g")
@@ -749,8 +751,8 @@ def chart_12() -> _Chart:
     f_n, a_sd = 11.5, 28.0
     k = seats.stiffness_from_frequency(f_n, MASS)
     opts = dict(mass=MASS, g=G, t_end=0.2, dt_out=2e-4)
-    el = simulate(seats.Elastic(k=k), pulse, **opts)
-    ep = simulate(seats.ElasticPlastic(k=k, strength=a_sd * MASS * G), pulse, **opts)
+    el = simulate(seats.Elastic(stiffness=k), pulse, **opts)
+    ep = simulate(seats.ElasticPlastic(stiffness=k, strength=a_sd * MASS * G), pulse, **opts)
     x_d = a_sd * MASS * G / k
     e_8a = float(formulas.destruction_energy_8a(k, el.max_stroke, x_d)) / FT_LB
     fig, (top, bot) = plt.subplots(2, 1, figsize=(8, 7.5), sharex=True, constrained_layout=True)
@@ -916,11 +918,11 @@ def chart_17() -> _Chart:
     cases = [
         (
             "duplex: 20 cps to 2400 lb (12 g), 5 cps beyond",
-            seats.Duplex(k1=k1, preload=12 * MASS * G, k2=k2),
+            seats.Duplex(stiffness=k1, preload=12 * MASS * G, soft_stiffness=k2),
             "C3",
         ),
-        ("elastic 20 cps", seats.Elastic(k=k1), "C0"),
-        ("elastic 5 cps", seats.Elastic(k=k2), "C2"),
+        ("elastic 20 cps", seats.Elastic(stiffness=k1), "C0"),
+        ("elastic 5 cps", seats.Elastic(stiffness=k2), "C2"),
     ]
     fig, ax = plt.subplots(figsize=(9, 5.5), constrained_layout=True)
     rows = []

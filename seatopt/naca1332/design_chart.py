@@ -549,7 +549,7 @@ def _exact(config: DesignConfig, res: DesignChart) -> None:
         res.A_exact[i], res.start_elastic[i] = a_el, s_el
         f_d = float(res.strength[i])
         res.energy_8b_exact[i] = formulas.destruction_energy(f_d, f, m, a_el, f_d / m)
-        seat = seats.ElasticPlastic(k=k, strength=f_d, plateau=f_d)
+        seat = seats.ElasticPlastic(stiffness=k, strength=f_d, plateau=f_d)
         s_pl, e_pl, stroke = _worst_plastic(config, pulse, seat, s_el, count)
         res.energy_exact[i], res.start_plastic[i], res.stroke_exact[i] = e_pl, s_pl, stroke
     res.simulations = count[0]
@@ -585,7 +585,7 @@ def _worst_elastic(
         count[0] += 1
         moved = pulse.with_secondary_start(_snap(s, lo, hi))
         try:
-            return simulate(seats.Elastic(k=k), moved, mass=config.occupant.mass).peak
+            return simulate(seats.Elastic(stiffness=k), moved, mass=config.occupant.mass).peak
         except (RuntimeError, ValueError) as exc:  # a failed run scores nothing
             _FAILED.append(f"f_n = {f:g} Hz, elastic, start {s:.6f} s: {exc}")
             return -math.inf

@@ -819,7 +819,9 @@ def response_ratio(
 
     mass = 1.0
     out = [
-        simulate(Elastic(k=(_TWO_PI * f) ** 2 * mass, damping_ratio=zeta), pulse, mass=mass).peak
+        simulate(
+            Elastic(stiffness=(_TWO_PI * f) ** 2 * mass, damping_ratio=zeta), pulse, mass=mass
+        ).peak
         for f in freq.reshape(-1)
     ]
     return _out(np.asarray(out) / pulse.peak, freq.shape)

@@ -29,9 +29,9 @@ stiffness, c = 2ζ√(k m)) acts only in contact: F = [e > 0]·max(0, e + c·ẋ
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import InitVar, dataclass
 from pathlib import Path
-from typing import Any, ClassVar
+from typing import TYPE_CHECKING, Any, ClassVar
 
 import casadi as ca
 import numpy as np
@@ -72,10 +72,9 @@ def _check(value: Any, name: str, what: str, positive: bool = True, finite: bool
 def _parse_fields(obj: Any, dims: dict[str, str]) -> None:
     """Read quantity strings (``"12 in"``, ``"2400 lbf"``) given for the fields ``dims``.
 
-    Fix: the units convention (:mod:`seatopt.units`) is that every quantity of the Python
-    API may be an SI number or a string with units, but the seat laws refused strings (and
-    reported ``"12 kg"`` for a stroke as "must be positive", hiding the unit error).  Only
-    strings are converted; numbers and CasADi symbols are left untouched.
+    Every quantity of the Python API may be an SI number or a string with units
+    (:mod:`seatopt.physics.units`); a string in the wrong dimension is refused by name.
+    Numbers and CasADi symbols are left untouched.
     """
     for name, dim in dims.items():
         value = getattr(obj, name)
@@ -90,6 +89,29 @@ def stiffness_from_frequency(f_n: Any, mass: Any) -> float:
     _check(f, "natural frequency", "stiffness")
     _check(m, "mass", "stiffness")
     return (2.0 * math.pi * f) ** 2 * m
+
+
+def _resolve_stiffness(
+    obj: Any, name: str, natural_frequency: Any, mass: Any, what: str, default: Any = None
+) -> None:
+    """Set the stiffness field ``name`` from itself or from a natural frequency and a mass.
+
+    The problem file's vocabulary: a stiffness, or a natural frequency f_n of the seat with
+    its occupant of mass m, k = (2π f_n)² m (Eq. 4).  Exactly one of the two is given.
+    """
+    given = getattr(obj, name)
+    by_frequency = natural_frequency is not None or mass is not None
+    if given is not None and by_frequency:
+        raise ValueError(f"{what}: give {name} or natural_frequency with mass, not both")
+    if by_frequency:
+        if natural_frequency is None or mass is None:
+            raise ValueError(f"{what}: natural_frequency and mass are given together")
+        given = stiffness_from_frequency(natural_frequency, mass)
+    elif given is None:
+        given = default
+    if given is None:
+        raise ValueError(f"{what}: {name} (or natural_frequency with mass) is required")
+    object.__setattr__(obj, name, given)
 
 
 def _primitive(kind: str, z, ops, width):
@@ -112,8 +134,14 @@ def _integral(kind: str, z, ops):
 class ForceLaw:
     """Common part of every seat force law.
 
+    Every law is built by keyword, with the problem file's names: ``stiffness`` (N/m or a
+    string with units), or ``natural_frequency`` with the occupant's ``mass`` instead
+    (Eq. 4).
+
     Attributes
     ----------
+    stiffness : float
+        Initial (and unloading) stiffness k, N/m.
     slack : float
         Gap before the occupant reaches the seat structure, m (Fig. 28).
     damping_ratio : float
@@ -139,18 +167,15 @@ class ForceLaw:
         without a plateau drop, crushable, duplex with k₂ ≤ 2k₁), without damping and with
         its kinks many δ apart, |smooth − exact| ≤ k·δ·ln 2 everywhere, and it decays like
         k·δ·e^(−d/δ) at a distance d from the nearest kink (e^(−(1 − h/k)·d/δ) near u_m).
-        (The earlier statement "at most about k·δ·ln 2" did not hold at a plateau drop, for a
-        slope change above k, nor at contact with damping.)
     """
 
     hysteretic: ClassVar[bool] = False
+    if TYPE_CHECKING:
+        # Every law has this field (its initial and unloading stiffness k, N/m); it is
+        # declared by each law so that each may order and default it as the file does.
+        stiffness: float
 
     def terms(self) -> list[Term]:
-        raise NotImplementedError
-
-    @property
-    def stiffness(self) -> float:
-        """Initial (and unloading) stiffness k, N/m."""
         raise NotImplementedError
 
     @property
@@ -283,31 +308,36 @@ class ForceLaw:
                 raise ValueError(f"{what}: the force may not jump up beyond the elastic limit")
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Elastic(ForceLaw):
-    """Linear elastic seat, F = k x (Eq. 1), unbounded."""
+    """Linear elastic seat, F = k x (Eq. 1), unbounded.
 
-    k: float
+    Examples
+    --------
+    >>> Elastic(natural_frequency="10 Hz", mass="200 lb").stiffness  # doctest: +ELLIPSIS
+    358...
+    """
+
+    stiffness: float = None  # type: ignore[assignment]  # None: from natural_frequency
     slack: float = 0.0
     damping_ratio: float = 0.0
     smoothing: float = 1e-4
+    natural_frequency: InitVar[Any] = None
+    mass: InitVar[Any] = None
 
-    def __post_init__(self):
-        _parse_fields(self, _COMMON | {"k": "stiffness"})
-        _check(self.k, "stiffness", "elastic seat")
+    def __post_init__(self, natural_frequency: Any, mass: Any) -> None:
+        _resolve_stiffness(self, "stiffness", natural_frequency, mass, "elastic seat")
+        _parse_fields(self, _COMMON | {"stiffness": "stiffness"})
+        _check(self.stiffness, "stiffness", "elastic seat")
         _check(self.slack, "slack", "elastic seat", positive=False)
         _check(self.damping_ratio, "damping ratio", "elastic seat", positive=False)
         _check(self.smoothing, "smoothing", "elastic seat")
 
-    @property
-    def stiffness(self):
-        return self.k
-
     def terms(self) -> list[Term]:
-        return [("linear", self.k, 0.0, "")]
+        return [("linear", self.stiffness, 0.0, "")]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class ElasticPlastic(ForceLaw):
     """Elastic to the strength F_d at x_d = F_d/k, then a post-elastic plateau (Fig. 14a).
 
@@ -317,37 +347,40 @@ class ElasticPlastic(ForceLaw):
     unloading line, so a second deceleration meets the residual strength.
     """
 
-    k: float
     strength: float
+    stiffness: float = None  # type: ignore[assignment]  # None: from natural_frequency
     plateau: float | None = None
     hardening: float = 0.0
-    break_at: float = math.inf
+    break_stroke: float = math.inf
     slack: float = 0.0
     damping_ratio: float = 0.0
     smoothing: float = 1e-4
+    natural_frequency: InitVar[Any] = None
+    mass: InitVar[Any] = None
 
     hysteretic: ClassVar[bool] = True
 
-    def __post_init__(self):
+    def __post_init__(self, natural_frequency: Any, mass: Any) -> None:
         what = "elastic-plastic seat"
+        _resolve_stiffness(self, "stiffness", natural_frequency, mass, what)
         _parse_fields(
             self,
             _COMMON
             | {
-                "k": "stiffness",
+                "stiffness": "stiffness",
                 "strength": "force",
                 "plateau": "force",
                 "hardening": "stiffness",
-                "break_at": "length",
+                "break_stroke": "length",
             },
         )
         if self.plateau is None:
             object.__setattr__(self, "plateau", self.strength)
-        _check(self.k, "stiffness", what)
+        _check(self.stiffness, "stiffness", what)
         _check(self.strength, "strength", what)
         _check(self.plateau, "plateau force", what, positive=False)
         _check(self.hardening, "hardening", what, positive=False)
-        _check(self.break_at, "break stroke", what, finite=False)
+        _check(self.break_stroke, "break stroke", what, finite=False)
         _check(self.slack, "slack", what, positive=False)
         _check(self.damping_ratio, "damping ratio", what, positive=False)
         _check(self.smoothing, "smoothing", what)
@@ -356,35 +389,27 @@ class ElasticPlastic(ForceLaw):
                 f"{what}: plateau force {self.plateau:g} N exceeds the strength "
                 f"{self.strength:g} N; a rising curve is modelled by 'hardening'"
             )
-        if not is_symbolic(self.hardening, self.k) and self.hardening >= self.k:
+        if not is_symbolic(self.hardening, self.stiffness) and self.hardening >= self.stiffness:
             raise ValueError(f"{what}: hardening {self.hardening:g} N/m must be below k")
         if (
-            not is_symbolic(self.break_at, self.strength, self.k)
-            and self.break_at <= self.elastic_limit
+            not is_symbolic(self.break_stroke, self.strength, self.stiffness)
+            and self.break_stroke <= self.elastic_limit
         ):
             raise ValueError(
-                f"{what}: break stroke {self.break_at:g} m must exceed the design distortion "
+                f"{what}: break stroke {self.break_stroke:g} m must exceed the design distortion "
                 f"x_d = F_d/k = {self.elastic_limit:g} m"
             )
         self._check_hysteretic(what)
 
     @property
-    def stiffness(self):
-        return self.k
-
-    @property
     def elastic_limit(self):
-        return self.strength / self.k
-
-    @property
-    def break_stroke(self):
-        return self.break_at
+        return self.strength / self.stiffness
 
     def terms(self) -> list[Term]:
         x_d = self.elastic_limit
         out: list[Term] = [
-            ("linear", self.k, 0.0, ""),
-            ("ramp", self.hardening - self.k, x_d, "yield"),
+            ("linear", self.stiffness, 0.0, ""),
+            ("ramp", self.hardening - self.stiffness, x_d, "yield"),
         ]
         drop = self.plateau - self.strength
         if is_symbolic(drop) or drop != 0.0:
@@ -392,44 +417,50 @@ class ElasticPlastic(ForceLaw):
         return out
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Duplex(ForceLaw):
     """The report's duplex seat (Figs. 16–17): stiff (k₁) up to a preload P, soft (k₂) above.
 
     Elastic: it unloads along the same curve (an elastic band holds the pedestal halves).
     """
 
-    k1: float
     preload: float
-    k2: float
+    soft_stiffness: float
+    stiffness: float = None  # type: ignore[assignment]  # None: from natural_frequency
     slack: float = 0.0
     damping_ratio: float = 0.0
     smoothing: float = 1e-4
+    natural_frequency: InitVar[Any] = None
+    mass: InitVar[Any] = None
 
-    def __post_init__(self):
+    def __post_init__(self, natural_frequency: Any, mass: Any) -> None:
         what = "duplex seat"
-        _parse_fields(self, _COMMON | {"k1": "stiffness", "preload": "force", "k2": "stiffness"})
-        _check(self.k1, "stiffness k1", what)
+        _resolve_stiffness(self, "stiffness", natural_frequency, mass, what)
+        _parse_fields(
+            self,
+            _COMMON
+            | {"stiffness": "stiffness", "preload": "force", "soft_stiffness": "stiffness"},
+        )
+        _check(self.stiffness, "stiffness k1", what)
         _check(self.preload, "preload", what)
-        _check(self.k2, "stiffness k2", what)
+        _check(self.soft_stiffness, "soft stiffness k2", what)
         _check(self.slack, "slack", what, positive=False)
         _check(self.damping_ratio, "damping ratio", what, positive=False)
         _check(self.smoothing, "smoothing", what)
 
     @property
-    def stiffness(self):
-        return self.k1
-
-    @property
     def knee(self):
         """Distortion at the preload, P/k₁ (m)."""
-        return self.preload / self.k1
+        return self.preload / self.stiffness
 
     def terms(self) -> list[Term]:
-        return [("linear", self.k1, 0.0, ""), ("ramp", self.k2 - self.k1, self.knee, "preload")]
+        return [
+            ("linear", self.stiffness, 0.0, ""),
+            ("ramp", self.soft_stiffness - self.stiffness, self.knee, "preload"),
+        ]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, kw_only=True)
 class Crushable(ForceLaw):
     """Vertical crushable energy absorber (Fig. 22a): a constant crush force, then bottoming.
 
@@ -440,26 +471,30 @@ class Crushable(ForceLaw):
 
     crush_force: float
     stroke: float = 0.2032
-    k: float = 1.0e7
+    stiffness: float = None  # type: ignore[assignment]  # None: 1e7 N/m, or natural_frequency
     slack: float = 0.0
     damping_ratio: float = 0.0
     smoothing: float = 1e-5
+    natural_frequency: InitVar[Any] = None
+    mass: InitVar[Any] = None
 
     hysteretic: ClassVar[bool] = True
 
-    def __post_init__(self):
+    def __post_init__(self, natural_frequency: Any, mass: Any) -> None:
         what = "crushable absorber"
+        _resolve_stiffness(self, "stiffness", natural_frequency, mass, what, default=1.0e7)
         _parse_fields(
-            self, _COMMON | {"crush_force": "force", "stroke": "length", "k": "stiffness"}
+            self,
+            _COMMON | {"crush_force": "force", "stroke": "length", "stiffness": "stiffness"},
         )
         _check(self.crush_force, "crush force", what)
         _check(self.stroke, "stroke", what)
-        _check(self.k, "stiffness", what)
+        _check(self.stiffness, "stiffness", what)
         _check(self.slack, "slack", what, positive=False)
         _check(self.damping_ratio, "damping ratio", what, positive=False)
         _check(self.smoothing, "smoothing", what)
         if (
-            not is_symbolic(self.stroke, self.crush_force, self.k)
+            not is_symbolic(self.stroke, self.crush_force, self.stiffness)
             and self.stroke <= self.elastic_limit
         ):
             raise ValueError(
@@ -469,12 +504,8 @@ class Crushable(ForceLaw):
         self._check_hysteretic(what)
 
     @property
-    def stiffness(self):
-        return self.k
-
-    @property
     def elastic_limit(self):
-        return self.crush_force / self.k
+        return self.crush_force / self.stiffness
 
     @property
     def bottoming_stroke(self):
@@ -482,9 +513,9 @@ class Crushable(ForceLaw):
 
     def terms(self) -> list[Term]:
         return [
-            ("linear", self.k, 0.0, ""),
-            ("ramp", -self.k, self.elastic_limit, "crush"),
-            ("ramp", self.k, self.stroke, "bottoming"),
+            ("linear", self.stiffness, 0.0, ""),
+            ("ramp", -self.stiffness, self.elastic_limit, "crush"),
+            ("ramp", self.stiffness, self.stroke, "bottoming"),
         ]
 
 
@@ -540,4 +571,4 @@ def from_static_test(
     # k is the fitted stiffness, not F_d/x_d of the last sample within ``linearity`` of the
     # line: on a flat plateau that sample may lie up to 1/(1 − linearity) beyond the true
     # elastic limit.  The fitted k keeps the strength F_d and puts x_d = F_d/k.
-    return ElasticPlastic(k=k, strength=f_d, plateau=plateau, break_at=x_b)
+    return ElasticPlastic(stiffness=k, strength=f_d, plateau=plateau, break_stroke=x_b)

@@ -17,8 +17,19 @@ from ..physics.family import StrengthFamily
 from .transcribe import Collocation
 
 __all__ = [
-    "Var", "FAMILIES", "Axis", "LoadCase", "MassModel", "Sizing", "SizingResult", "Free",
-    "free_variables", "design_values", "scaled", "seat_mass", "axis_mass",
+    "Var",
+    "FAMILIES",
+    "Axis",
+    "LoadCase",
+    "MassModel",
+    "Sizing",
+    "SizingResult",
+    "Free",
+    "free_variables",
+    "design_values",
+    "scaled",
+    "seat_mass",
+    "axis_mass",
 ]
 
 
@@ -93,7 +104,7 @@ class Axis:
         v = values
         if self.law == "elastic":
             k = (2 * math.pi * v["natural_frequency"]) ** 2 * mass
-            return seats.Elastic(k=k, smoothing=eps * 0.01, **common)
+            return seats.Elastic(stiffness=k, smoothing=eps * 0.01, **common)
         if self.law == "elastic-plastic":
             k = (2 * math.pi * v["natural_frequency"]) ** 2 * mass
             f_d = self.family(v["natural_frequency"]) if self.family else v["strength"]
@@ -101,11 +112,11 @@ class Axis:
             if not is_symbolic(plateau, f_d) and f_d < plateau <= f_d * (1 + 1e-7):
                 plateau = f_d  # an NLP's answer on its "plateau ≤ strength" bound, to tolerance
             return seats.ElasticPlastic(
-                k=k,
+                stiffness=k,
                 strength=f_d,
                 plateau=plateau,
                 hardening=self.hardening,
-                break_at=v.get("break_stroke", math.inf),
+                break_stroke=v.get("break_stroke", math.inf),
                 smoothing=eps * f_d / k,
                 **common,
             )
@@ -113,13 +124,17 @@ class Axis:
             k1 = (2 * math.pi * v["natural_frequency"]) ** 2 * mass
             k2 = (2 * math.pi * v["soft_frequency"]) ** 2 * mass
             return seats.Duplex(
-                k1=k1, preload=v["preload"], k2=k2, smoothing=eps * v["preload"] / k1, **common
+                stiffness=k1,
+                preload=v["preload"],
+                soft_stiffness=k2,
+                smoothing=eps * v["preload"] / k1,
+                **common,
             )
         f_c = v["crush_force"]
         return seats.Crushable(
             crush_force=f_c,
             stroke=v.get("stroke", self.stroke_limit),
-            k=self.stiffness,
+            stiffness=self.stiffness,
             smoothing=eps * f_c / self.stiffness,
             **common,
         )
@@ -210,10 +225,7 @@ class Free:
 
 def free_variables(problem: Sizing) -> list[Free]:
     return [
-        Free(a.name, k, v)
-        for a in problem.axes
-        for k, v in a.params.items()
-        if isinstance(v, Var)
+        Free(a.name, k, v) for a in problem.axes for k, v in a.params.items() if isinstance(v, Var)
     ]
 
 

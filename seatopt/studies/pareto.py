@@ -1040,7 +1040,7 @@ def design_chart_points(problem: SizingProblem, sizing: Sizing, spec: FrontSpec)
         "peak_g": f_d / m / G0,
     }
     case = sizing.load_cases[0]
-    tr = simulate(seats.ElasticPlastic(k=k, strength=f_d), case.pulse, mass=m, g=sizing.g)
+    tr = simulate(seats.ElasticPlastic(stiffness=k, strength=f_d), case.pulse, mass=m, g=sizing.g)
     exact = {
         "label": "report's design: exact simulation in this pulse",
         "stroke_m": float(tr.max_stroke),

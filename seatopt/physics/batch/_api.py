@@ -200,7 +200,7 @@ def simulate(
     Examples
     --------
     >>> from seatopt import batch, pulses, seats
-    >>> seat = seats.ElasticPlastic(k=4.74e5, strength=24900.0, break_at=0.3048)
+    >>> seat = seats.ElasticPlastic(stiffness=4.74e5, strength=24900.0, break_stroke=0.3048)
     >>> res = batch.simulate(seat, [pulses.table_i("transport", v) for v in (50, 80)])
     >>> res.peak_g.shape
     (2,)
