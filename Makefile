@@ -18,18 +18,21 @@ setup: $(STAMP)
 run: $(STAMP)
 	$(BIN)/seatopt solve problems/min-peak-transport-80.toml --out out/min-peak-transport-80
 
-## The quick test run (slow tests excluded), then ruff.
+## The quick test run (slow tests excluded), then ruff and mypy.
 test: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow"
 	$(BIN)/ruff check seatopt tests benchmarks
+	$(BIN)/mypy seatopt
 
-## Every test, the slow ones included (what CI runs), then ruff.
+## Every test, the slow ones included (what CI runs), then ruff and mypy.
 test-all: $(STAMP)
 	$(BIN)/python -m pytest -q
 	$(BIN)/ruff check seatopt tests benchmarks
+	$(BIN)/mypy seatopt
 
 lint: $(STAMP)
 	$(BIN)/ruff check seatopt tests benchmarks
+	$(BIN)/mypy seatopt
 
 ## Regenerate the NACA Report 1332 reproduction (reports/naca1332/).
 charts: $(STAMP)

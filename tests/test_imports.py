@@ -194,3 +194,23 @@ def test_the_physics_imports_nothing_else_of_seatopt():
         and not imp.target.startswith(physics)
     ]
     assert not found, "seatopt.physics imports from above it: " + ", ".join(found)
+
+
+# A room a reader can hold in mind: a module of one concept, a class of one role.  "About"
+# 800 and 200 lines, so the limits sit a little above; a split is by responsibility.
+MAX_MODULE_LINES = 850
+MAX_CLASS_LINES = 220
+
+
+def test_no_module_or_class_is_too_large_to_read():
+    found = []
+    for name, path in _sources().items():
+        text = path.read_text(encoding="utf-8")
+        if (lines := text.count("\n")) > MAX_MODULE_LINES:
+            found.append(f"{name}: {lines} lines")
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, ast.ClassDef):
+                length = node.end_lineno - node.lineno + 1
+                if length > MAX_CLASS_LINES:
+                    found.append(f"{name}.{node.name}: class of {length} lines")
+    assert not found, "too large: " + ", ".join(found)
