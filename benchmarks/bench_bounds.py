@@ -3,7 +3,8 @@
 Prints JSON: the wall time of one peak bound for a 0.5 s pulse (Table I cargo 50 ft/s:
 a 0.5 s half-sine base with a secondary) at 0.1 ms steps (target < 1 s), and of the
 30-point bound curve, strokes 1 in to 12 in, re-solved parametrically (target < 10 s),
-for each scheme, with the solver used.
+for each scheme, with the solver used; and beside it the same peak bound (``zoh``) by each
+installed LP solver, the figures behind the choice of Clarabel as the default.
 """
 
 from __future__ import annotations
@@ -51,7 +52,22 @@ def run(solver: str = "CLARABEL") -> dict:
             ],
             "status": r.status,
         }
+    out["solver_comparison_s"] = _solvers(pulse)
     return out
+
+
+def _solvers(pulse) -> dict:
+    """Wall time of the 0.1 ms peak bound by Clarabel and by HiGHS, where installed."""
+    import cvxpy as cp
+
+    times: dict = {}
+    for solver in ("CLARABEL", "HIGHS"):
+        if solver not in cp.installed_solvers():
+            continue
+        t0 = time.perf_counter()
+        r = bounds.peak_bound(pulse, 8 * INCH, dt=1e-4, scheme="zoh", solver=solver)
+        times[solver] = {"s": time.perf_counter() - t0, "peak_g_at_8in": r.peak_g}
+    return times
 
 
 if __name__ == "__main__":
