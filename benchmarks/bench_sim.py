@@ -3,7 +3,7 @@
 Prints JSON: for each of the eight Table I first-deceleration pulses, with the seat of the
 report's worked example (28 g, 11.5 cps, flat plateau, 1 ft break stroke, 200 lb), the best
 and median wall time of ``seatopt.simulate`` (closed-form propagation, the default) and of
-the same simulation integrated numerically (``method="dop853"``, the earlier simulator),
+the same simulation integrated numerically (``method="dop853"``, the reference baseline),
 measured in the same run, interleaved so that both see the same machine load (and the CPU
 time of this process, which other jobs on a shared machine hardly change); whether each
 wall-time median meets the 20 ms target; and how far the two answers differ (peak, stroke,

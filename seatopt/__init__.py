@@ -6,9 +6,9 @@ The public API re-exported here; see the modules for the rest.
 import os
 from importlib.metadata import PackageNotFoundError, version
 
-# IPOPT's MUMPS calls OpenBLAS on small blocks, where a second BLAS thread only spins:
-# measured, one thread gives the same or less wall time at 30-40 % less CPU, and leaves
-# the other core to a second Pareto worker.  Read when the IPOPT plugin first loads.
+# IPOPT's MUMPS calls OpenBLAS on small blocks, where a second BLAS thread only spins
+# (it adds CPU time without shortening the solve): one thread per process leaves the other
+# cores to a sweep's other workers.  Read when the IPOPT plugin first loads.
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from .naca1332 import formulas
@@ -21,7 +21,7 @@ try:
 except PackageNotFoundError:  # running from a source tree without installation
     __version__ = "0.0.0+unknown"
 
-# Loaded on first use: bounds and records import cvxpy (about 1 s), batch numba (0.3 s).
+# Loaded on first use: bounds and records import cvxpy, batch numba, both slow to import.
 _LAZY_MODULES = {"batch": "physics.batch", "bounds": "bounds", "records": "records"}
 
 

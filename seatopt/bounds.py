@@ -144,8 +144,25 @@ class Feasibility:
     """The verdict of :func:`check_feasible`.
 
     ``feasible`` is False when even the physical limit breaks the tolerance: then
-    ``excess_g`` = least peak − tolerance (g) and ``stroke_shortfall`` = least stroke for
-    the tolerance − the stroke available (m) quantify by how much.
+    ``excess_g`` and ``stroke_shortfall`` quantify by how much.
+
+    Parameters
+    ----------
+    feasible : bool
+        Whether the least possible peak is within the tolerance.
+    tolerance_g : float
+        The occupant's tolerance, g.
+    stroke : float
+        The stroke available S, m.
+    least_peak_g : float
+        Least peak occupant deceleration any seat can achieve with ``stroke``, g
+        (:func:`peak_bound`).
+    least_stroke : float
+        Least stroke any seat needs to hold ``tolerance_g``, m (:func:`stroke_bound`).
+    excess_g : float
+        ``least_peak_g − tolerance_g`` where positive, else 0, g.
+    stroke_shortfall : float
+        ``least_stroke − stroke`` where positive, else 0, m.
     """
 
     feasible: bool
@@ -189,10 +206,29 @@ def _breaks(pulse: Pulse) -> list[float]:
     return list(pulse.corners())
 
 
-def step_integrals(pulse: Pulse | None, grid: np.ndarray, g_w: float = 0.0):
+def step_integrals(
+    pulse: Pulse | None, grid: np.ndarray, g_w: float = 0.0
+) -> tuple[np.ndarray, np.ndarray]:
     """A_k = ∫(a + g_w) ds and B_k = ∫(t_{k+1} − s)(a + g_w) ds over each step of ``grid``.
 
     Exact to round-off for the package's pulses (see the module docstring).
+
+    Parameters
+    ----------
+    pulse : Pulse or None
+        Floor deceleration a(t), m/s²; ``None`` for none (only g_w acts).
+    grid : numpy.ndarray
+        Node times t_0 < … < t_N, s.
+    g_w : float
+        Constant deceleration added to the pulse, m/s² (the occupant's weight, 1 g, or 0).
+
+    Returns
+    -------
+    A : numpy.ndarray
+        Velocity change over each step, m/s (N).
+    B : numpy.ndarray
+        Displacement over each step from the load alone, m (N): the load's contribution to
+        x_{k+1} − x_k − h·v_k.
     """
     grid = np.asarray(grid, dtype=float)
     n, h = grid.size - 1, np.diff(grid)
@@ -242,6 +278,9 @@ class _Program:
         self.v0 = cp.Parameter()
         self.x = cp.Variable((k, n + 1))
         self.v = cp.Variable((k, n + 1))
+        # the optimised one of (P̂, Ŝ) is a Variable, the other a Parameter
+        self.P: cp.Variable | cp.Parameter
+        self.S: cp.Variable | cp.Parameter
         if mode == "peak":
             self.P, self.S = cp.Variable(), cp.Parameter(nonneg=True)
             objective, extra = self.P, [self.P >= pmin / sc.decel]
@@ -343,14 +382,22 @@ def _settings(mass, weight, v0, dt, g, scheme):
     return m, h, v_0, (g if weight else 0.0)
 
 
+def _value(expr: cp.Expression) -> np.ndarray:
+    """The value of a variable after a successful solve, or of a parameter once set."""
+    value = expr.value
+    if value is None:
+        raise RuntimeError(f"bounds: {expr} has no value (the program was not solved)")
+    return np.asarray(value)
+
+
 def _result(prog: _Program, status, wall, solver, scheme, mass, g, idx=0, **kw) -> dict:
     ok = status in _SOLVED
     n, sc = prog.n, prog.sc
     t = prog.grid
     nan_n, nan_n1 = np.full(n, np.nan), np.full(n + 1, np.nan)
-    u = prog.u.value[idx] * sc.decel if ok else nan_n
-    P = float(prog.P.value) * sc.decel if ok or prog.mode == "stroke" else math.nan
-    S = float(prog.S.value) * sc.length if ok or prog.mode == "peak" else math.nan
+    u = _value(prog.u)[idx] * sc.decel if ok else nan_n
+    P = float(_value(prog.P)) * sc.decel if ok or prog.mode == "stroke" else math.nan
+    S = float(_value(prog.S)) * sc.length if ok or prog.mode == "peak" else math.nan
     return dict(
         success=ok,
         status=status,
@@ -362,8 +409,8 @@ def _result(prog: _Program, status, wall, solver, scheme, mass, g, idx=0, **kw) 
         t=t,
         decel=u,
         force=mass * u,
-        distortion=prog.x.value[idx] * sc.length if ok else nan_n1,
-        velocity=prog.v.value[idx] * sc.velocity if ok else nan_n1,
+        distortion=_value(prog.x)[idx] * sc.length if ok else nan_n1,
+        velocity=_value(prog.v)[idx] * sc.velocity if ok else nan_n1,
         solve_time=wall,
         solver=solver,
         scheme=scheme,
@@ -425,6 +472,8 @@ def peak_bound(
         Time step h (the horizon is divided into equal steps of at most ``dt``).
     t_end : float or str, optional
         Horizon (default: pulse end + 4·S/ΔV).
+    g : float
+        Standard gravity, m/s² per g: the weight and ``peak_g`` use it.
     scheme : {"relaxed", "zoh"}
         "zoh": piecewise-constant force, second-order convergent (not a guaranteed bound
         at finite ``dt``); "relaxed": a true lower bound at every ``dt``, first order.
@@ -435,7 +484,18 @@ def peak_bound(
     Returns
     -------
     BoundResult
-        A failed solve warns and returns ``success=False`` with NaN histories.
+        The least peak P and the force history reaching it.  A failed solve warns and
+        returns ``success=False`` with NaN histories.
+
+    Examples
+    --------
+    A velocity step ΔV = 10 m/s stopped within 0.5 m: the limit is ΔV²/(2S) = 100 m/s²,
+    a constant force.
+
+    >>> from seatopt import bounds
+    >>> res = bounds.peak_bound(None, 0.5, v0=10.0, dt=1e-3)
+    >>> res.success, f"{res.peak:.2f} m/s²", f"{res.peak_g:.2f} g"
+    (True, '100.00 m/s²', '10.20 g')
     """
     m, h, v_0, g_w = _settings(mass, weight, v0, dt, g, scheme)
     S = _check_positive(parse(stroke, "length", "stroke"), "stroke")
@@ -460,8 +520,37 @@ def stroke_bound(
 ) -> BoundResult:
     """The least stroke any seat needs to keep the occupant deceleration within ``peak``.
 
-    Parameters as :func:`peak_bound`; ``peak`` is P (m/s² or "20 g"), which must exceed 1 g
-    with weight on.  Default horizon: pulse end + 2·ΔV/(P − g_w).
+    The program of :func:`peak_bound` with the roles of P and S swapped.
+
+    Parameters
+    ----------
+    pulse : Pulse or None
+        Floor deceleration a(t) (:mod:`seatopt.pulses`); ``None`` for no pulse (use ``v0``).
+    peak : float or str
+        Largest occupant deceleration allowed, P (m/s² or "20 g"); it must exceed 1 g with
+        weight on.
+    mass : float or str
+        Occupant mass (scales the force history only).
+    weight : bool
+        Add the 1 g of the occupant's weight (g_w = g, vertical axis).
+    v0 : float or str
+        Initial distortion rate (m/s), e.g. a velocity step ΔV.
+    dt : float or str
+        Time step h (the horizon is divided into equal steps of at most ``dt``).
+    t_end : float or str, optional
+        Horizon (default: pulse end + 2·ΔV/(P − g_w)).
+    g : float
+        Standard gravity, m/s² per g.
+    scheme : {"relaxed", "zoh"}
+        Discretisation, as in :func:`peak_bound`.
+    solver : str
+        A cvxpy LP solver ("CLARABEL", default; "HIGHS").
+
+    Returns
+    -------
+    BoundResult
+        The least stroke S (``stroke``) and the force history needing it.  A failed solve
+        warns and returns ``success=False`` with NaN histories.
     """
     m, h, v_0, g_w = _settings(mass, weight, v0, dt, g, scheme)
     P = _check_positive(parse(peak, "acceleration", "peak", g=g), "peak")
@@ -505,6 +594,31 @@ def bound_curve(
     the strokes are shared among that many processes, each building the same program once
     (same horizon and grid, so the curve is identical to the serial one).
 
+    Parameters
+    ----------
+    pulse : Pulse or None
+        Floor deceleration a(t); ``None`` for no pulse (use ``v0``).
+    strokes : float, str or array-like of them
+        Strokes S at which to solve, m or strings with units.
+    mass : float or str
+        Occupant mass, as in :func:`peak_bound`.
+    weight : bool
+        Add the 1 g of the occupant's weight.
+    v0 : float or str
+        Initial distortion rate (m/s).
+    dt : float or str
+        Time step h, at most.
+    t_end : float or str, optional
+        Horizon (default: pulse end + 4·S/ΔV at the largest stroke).
+    g : float
+        Standard gravity, m/s² per g.
+    scheme : {"relaxed", "zoh"}
+        Discretisation, as in :func:`peak_bound`.
+    solver : str
+        A cvxpy LP solver.
+    workers : int
+        Processes to share the strokes among (1: serial).
+
     Returns
     -------
     OptimizeResult
@@ -535,7 +649,9 @@ def bound_curve(
     for st, s in zip(stats, s_all, strict=True):
         _warn(st, f"bound curve at stroke {s:g} m")
     peaks_a = np.asarray(peaks)
-    return OptimizeResult(
+    # scipy-stubs type OptimizeResult as a read-only Mapping without a constructor; at run
+    # time it is a dict built from keyword arguments, as scipy's own solvers build it
+    return OptimizeResult(  # type: ignore[call-arg]
         strokes=s_all,
         peak=peaks_a,
         peak_g=peaks_a / g,
@@ -611,6 +727,32 @@ def family_bound(
     is at least the largest single bound, and is still a lower bound for every seat, passive
     or active, that does not see the future.
 
+    Parameters
+    ----------
+    pulses : list of Pulse
+        The family: floor decelerations a(t) on a common grid.
+    stroke : float or str
+        Stroke available S, m or a string with units, shared by every pulse.
+    mass : float or str
+        Occupant mass, as in :func:`peak_bound`.
+    weight : bool
+        Add the 1 g of the occupant's weight.
+    v0 : float or str
+        Initial distortion rate (m/s).
+    dt : float or str
+        Time step h, at most.
+    t_end : float or str, optional
+        Horizon (default: the latest pulse end + 4·S/ΔV with the largest ΔV).
+    g : float
+        Standard gravity, m/s² per g.
+    scheme : {"relaxed", "zoh"}
+        Discretisation, as in :func:`peak_bound`.
+    solver : str
+        A cvxpy LP solver.
+    causal : bool
+        Add non-anticipativity (default); without it the value is the largest
+        single-pulse bound.
+
     Returns
     -------
     FamilyBoundResult
@@ -649,7 +791,8 @@ def family_bound(
             else int(np.argmax(sum(np.sum(d, axis=1) for d in duals)))
         )
     res = _result(prog, status, wall, solver, scheme, m, g, idx=crit, causal=causal)
-    return FamilyBoundResult(**res, histories=hist, critical=crit)
+    # scipy-stubs: OptimizeResult (a dict at run time) has no typed constructor
+    return FamilyBoundResult(**res, histories=hist, critical=crit)  # type: ignore[call-arg]
 
 
 def check_feasible(
@@ -667,6 +810,25 @@ def check_feasible(
     is the pair (least peak, least stroke), each a lower bound valid for every seat.
 
     Example: the 180 ft/s transport pulse of Table I with 2 in of stroke and 20 g.
+
+    Parameters
+    ----------
+    pulse : Pulse or None
+        Floor deceleration a(t); ``None`` for no pulse (pass ``v0``).
+    stroke : float or str
+        Stroke available S, m or a string with units.
+    tolerance_g : float
+        The occupant's tolerance, g.
+    g : float
+        Standard gravity, m/s² per g.
+    **kw : Any
+        Passed on to :func:`peak_bound` and :func:`stroke_bound` (``mass``, ``weight``,
+        ``v0``, ``dt``, ``scheme``, ...).
+
+    Returns
+    -------
+    Feasibility
+        The verdict, with the least peak and the least stroke.
     """
     S = _check_positive(parse(stroke, "length", "stroke"), "stroke")
     tol = _check_positive(float(tolerance_g), "tolerance_g")

@@ -39,11 +39,23 @@ class ProblemError(ValueError):
     """A problem file that cannot be used; the message names the file, the key and the rule."""
 
 
-def quantity(dimension: str):
+def quantity(dimension: str) -> BeforeValidator:
     """A pydantic validator reading a number (SI) or a string with units of ``dimension``.
 
     An acceleration in g uses the validation context's ``g`` (default 9.80665 m/s²), so a
     file read for strict reproduction of the report can ask for 32 ft/s².
+
+    Parameters
+    ----------
+    dimension : str
+        One of :data:`seatopt.physics.units.DIMENSIONS` (``"length"``, ``"force"``,
+        ``"mass_per_force"``, ...): what the field measures.
+
+    Returns
+    -------
+    pydantic.BeforeValidator
+        For ``Annotated[float, quantity(...)]``: gives the value in SI, or a validation
+        error saying why the string is not a quantity of that dimension.
     """
 
     def check(value: Any, info: ValidationInfo) -> float:
@@ -57,7 +69,31 @@ def quantity(dimension: str):
 
 
 def force_or_g(value: Any, info: ValidationInfo | None) -> tuple[str, float]:
-    """A force, or an acceleration in g to be multiplied by the occupant mass later."""
+    """A force, or an acceleration in g to be multiplied by the occupant mass later.
+
+    A seat's strength is often given in g (the report's "20 g seat"): the force is then
+    that acceleration times the occupant's mass, which the table holding the value may not
+    know, so the kind is kept beside the number.
+
+    Parameters
+    ----------
+    value : float, int or str
+        A number (a force in N) or a string with units: a force (``"4500 lbf"``) or an
+        acceleration (``"20 g"``, ``"196 m/s**2"``).
+    info : pydantic.ValidationInfo or None
+        The validation's context, whose ``g`` (m/s² per g, default 9.80665) converts an
+        acceleration in g; None outside a validation.
+
+    Returns
+    -------
+    tuple of (str, float)
+        ``("force", F)`` with F in N, or ``("acceleration", a)`` with a in m/s².
+
+    Raises
+    ------
+    ValueError
+        If the value is neither a force nor an acceleration.
+    """
     g = ((info.context if info is not None else None) or {}).get("g", G0)
     if isinstance(value, int | float) and not isinstance(value, bool):
         return ("force", float(value))
@@ -91,8 +127,23 @@ class Strict(BaseModel):
 
 
 def read_toml(path: Path) -> dict:
-    """A TOML file's content; a :class:`ProblemError` naming the file if it cannot be read,
-    is not UTF-8, is not TOML or nests too deeply."""
+    """A TOML file's content, or an error naming the file.
+
+    Parameters
+    ----------
+    path : Path
+        The file (UTF-8 TOML).
+
+    Returns
+    -------
+    dict
+        The file's tables and values as :mod:`tomllib` reads them, not yet validated.
+
+    Raises
+    ------
+    ProblemError
+        If the file cannot be read, is not UTF-8, is not TOML or nests too deeply.
+    """
     try:
         return tomllib.loads(path.read_text(encoding="utf-8"))
     except OSError as exc:
@@ -111,12 +162,28 @@ def read_toml(path: Path) -> dict:
 def describe_errors(
     source, exc: ValidationError, doc: str = "docs/problem-format.md", data: Any = None
 ) -> str:
-    """One line per validation error: file, dotted key, rule and the value as written in
-    ``data`` (the file's content, if given; else as validated), unknown keys pointing to
-    ``doc``.
+    """One line per validation error: file, dotted key, rule and the value as written.
 
     A container's own error that only echoes its items' (pydantic reports a tuple with
-    a bad item as too short too) is left out: the item's error says what is wrong."""
+    a bad item as too short too) is left out: the item's error says what is wrong.
+
+    Parameters
+    ----------
+    source : str or Path
+        The file (or table) validated, which starts each line.
+    exc : pydantic.ValidationError
+        The errors of the validation.
+    doc : str
+        The document that lists the format's keys, which an unknown key's line points to.
+    data : dict, optional
+        The file's content as read; a value is quoted as written there (``"12 kg"``, not
+        as converted), or as validated where it is not given.
+
+    Returns
+    -------
+    str
+        The lines, ``<source>: <dotted key>: <rule> (got <value>)``, joined by newlines.
+    """
     errors = exc.errors()
     locs = [tuple(e["loc"]) for e in errors]
     lines = []

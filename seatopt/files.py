@@ -11,6 +11,10 @@ from __future__ import annotations
 import os
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # matplotlib is imported only by the runs that draw
+    from matplotlib.figure import Figure
 
 __all__ = ["save_figure", "write_atomic"]
 
@@ -57,9 +61,21 @@ def write_atomic(path: str | os.PathLike, data: str | bytes) -> None:
         raise
 
 
-def save_figure(fig, path: str | os.PathLike, dpi: int = 120) -> None:
-    """Write a matplotlib figure atomically (see :func:`write_atomic`), in the format its
-    suffix names (png, svg, pdf)."""
+def save_figure(fig: Figure, path: str | os.PathLike, dpi: int = 120) -> None:
+    """Write a matplotlib figure atomically (see :func:`write_atomic`).
+
+    The figure is drawn into memory first, so a failure while drawing leaves no file.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+        The figure to write.
+    path : str or path-like
+        The file to write; its folder must exist.  Its suffix names the format (``.png``,
+        ``.svg``, ``.pdf``; PNG if it has none).
+    dpi : int
+        The resolution of a raster format, in dots per inch.
+    """
     import io
 
     path = Path(path)

@@ -2,11 +2,10 @@
 
 CasADi checks Python's signals while IPOPT iterates and, on Ctrl-C, stops the solve with
 ``NonIpopt_Exception_Thrown`` (warning "KeyboardInterruptException"), consuming the
-KeyboardInterrupt: the driver then took the interrupted solve for a failed one and went
-on to its next start (measured: ``seatopt solve`` of the three-axis seat, interrupted
-during an IPOPT solve, finished 15 s later with status 0, and a sweep's in-process points
-could not be stopped).  :func:`watching` records the signal and raises it again once
-CasADi has returned.
+KeyboardInterrupt.  Left so, the driver would take the interrupted solve for a failed one
+and go on to its next start: ``seatopt solve`` interrupted during an IPOPT solve would run
+on and exit with status 0, and a sweep's in-process points could not be stopped.
+:func:`watching` records the signal and raises it again once CasADi has returned.
 """
 
 from __future__ import annotations

@@ -35,10 +35,27 @@ def time_history(
 ) -> Figure:
     """Floor and occupant deceleration, distortion, energies and the force–distortion loop.
 
-    Deceleration in g (``tr.g``), time in ms, distortion in mm and inches, energy in J.
-    The force law's events are drawn as labelled lines; ``stroke_limit`` (m), if given,
-    on the distortion panel, and ``design`` (a line of text: the seat's parameters) under
-    the title.
+    Four panels: deceleration in g (of ``tr.g``) with the occupant's peak marked and the
+    force law's events as labelled lines, distortion in mm and inches, energies in J (the
+    floor's work beside the kinetic, stored, plastic and viscous parts), and seat force in
+    kN and in g of the occupant's weight against distortion; time in ms.
+
+    Parameters
+    ----------
+    tr : seatopt.physics.simulate.Trajectory
+        The run to draw, from :func:`seatopt.physics.simulate.simulate` (an output grid
+        as fine as :func:`plot_step` gives a smooth figure).
+    title : str
+        The figure's heading; if empty, whether the seat held, bottomed or broke.
+    stroke_limit : float, optional
+        The stroke allowed (m), drawn on the distortion panel if given.
+    design : str
+        A line of text under the heading, the seat's parameters (:func:`design_text`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure, not shown: save it (:func:`seatopt.files.save_figure`) or close it.
     """
     fig, axes = plt.subplots(2, 2, figsize=(11, 7.5), constrained_layout=True)
     t_ms = tr.t * 1e3

@@ -13,9 +13,11 @@ The format is documented key by key in ``docs/problem-format.md``.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeVar
 
+import numpy as np
 from pydantic import (
     Field,
     ValidationError,
@@ -41,6 +43,10 @@ from .fileformat import (
 from .physics import pulses, seats
 from .physics.plausible import check_mass, check_pulse
 from .physics.units import G0, parse
+
+if TYPE_CHECKING:  # the sizing package imports CasADi: only the type checker needs it here
+    from .physics.family import StrengthFamily
+    from .sizing import Sizing, Var
 
 __all__ = [
     "ProblemError",
@@ -70,7 +76,7 @@ class Occupant(Strict):
 
 
 class Seat(Strict):
-    """A seat force law and its parameters (see :mod:`seatopt.seats`)."""
+    """A seat force law and its parameters (see :mod:`seatopt.physics.seats`)."""
 
     law: Literal["elastic", "elastic-plastic", "duplex", "crushable"]
     stiffness: Stiffness | None = Field(default=None, gt=0)
@@ -89,6 +95,8 @@ class Seat(Strict):
 
 
 class Secondary(Strict):
+    """A half-sine secondary pulse on a shape pulse: its peak, duration and start."""
+
     peak: Accel = Field(gt=0)
     duration: Time = Field(gt=0)
     start: Time = Field(default=0.0, ge=0)
@@ -120,7 +128,28 @@ class PulseSpec(Strict):
 
 
 class Problem(Strict):
-    """A validated problem: what seat, which occupant, which pulse."""
+    """A validated problem: what seat, which occupant, which pulse.
+
+    What :func:`load` returns for a file with one ``[seat]`` and ``[pulse]`` table; every
+    quantity is held in SI.  :func:`build_seat` and :func:`build_pulse` turn it into the
+    objects the simulator runs.
+
+    Parameters
+    ----------
+    title : str
+        A line naming the problem, for printed results and figures.
+    occupant : Occupant
+        The occupant's mass (kg, default 200 lb) and whether its weight acts.
+    seat : Seat
+        The seat's force law and its parameters (SI).
+    pulse : PulseSpec
+        The floor pulse: a preset, a shape or a measured record.
+    t_end : float, optional
+        The end of the simulation (s); None lets the simulator choose.
+    source : str
+        The path of the file the problem was read from (set by :func:`load`), which
+        errors name and CSV paths are relative to.
+    """
 
     title: str = ""
     occupant: Occupant = Occupant()
@@ -131,11 +160,35 @@ class Problem(Strict):
 
 
 def load(path: str | Path) -> Problem:
-    """Read and validate a problem file; raises :class:`ProblemError` naming file and key."""
+    """Read and validate a problem file of one seat and one pulse.
+
+    The seat and the pulse are built once, so that a physical inconsistency (a plateau
+    above the strength, an implausible pulse) is refused here, with the file's name, not
+    later in the simulator.
+
+    Parameters
+    ----------
+    path : str or Path
+        The problem file (TOML, format in ``docs/problem-format.md``).
+
+    Returns
+    -------
+    Problem
+        The validated problem, quantities in SI.
+
+    Raises
+    ------
+    ProblemError
+        Naming the file, the key and the rule broken; also for a sizing problem (one with
+        ``[axes]``), which :func:`load_sizing` reads.
+    """
     return _load(path, Problem, lambda p: (build_seat(p), build_pulse(p)))
 
 
-def _load(path: str | Path, model, build):
+_Model = TypeVar("_Model", Problem, "SizingProblem")
+
+
+def _load(path: str | Path, model: type[_Model], build: Callable[[_Model], object]) -> _Model:
     """Read TOML, validate it with ``model``, and build it once with ``build`` so that
     physical inconsistencies are reported with the file's name too."""
     path = Path(path)
@@ -187,11 +240,32 @@ def _stiffness(s: Seat, mass: float, strength: float | None) -> float:
         return seats.stiffness_from_frequency(s.natural_frequency, mass)
     if strength is None:
         raise ValueError("seat.design_distortion needs seat.strength (k = F_d/x_d)")
+    assert s.design_distortion is not None  # exactly one of the three is given
     return strength / s.design_distortion
 
 
 def build_seat(problem: Problem) -> seats.ForceLaw:
-    """The force law a problem describes."""
+    """The force law a problem describes.
+
+    Forces given in g are multiplied by the occupant's mass; the stiffness comes from
+    whichever of stiffness, natural frequency and design distortion the file gives.
+
+    Parameters
+    ----------
+    problem : Problem
+        A problem read by :func:`load`.
+
+    Returns
+    -------
+    seatopt.physics.seats.ForceLaw
+        The seat's force law, in SI.
+
+    Raises
+    ------
+    ValueError
+        Naming the ``seat.`` key that the law needs and the file lacks, or that
+        contradicts another.
+    """
     s, m = problem.seat, problem.occupant.mass
     common = dict(slack=s.slack, damping_ratio=s.damping_ratio)
     if s.law == "elastic":
@@ -225,15 +299,53 @@ def build_seat(problem: Problem) -> seats.ForceLaw:
 
 
 def build_pulse(problem: Problem, g: float = G0) -> pulses.Pulse:
-    """The pulse a problem describes."""
+    """The pulse a problem describes (see :func:`pulse_from_spec`).
+
+    Parameters
+    ----------
+    problem : Problem
+        A problem read by :func:`load`.
+    g : float
+        Metres per second squared per g (default 9.80665): the unit of the accelerations
+        in g of a preset pulse or of a CSV record.
+
+    Returns
+    -------
+    seatopt.physics.pulses.Pulse
+        The floor pulse, in SI.
+    """
     return pulse_from_spec(problem.pulse, problem.source, g)
 
 
 def pulse_from_spec(
     p: PulseSpec, source: str = "", g: float = G0, where: str = "pulse"
 ) -> pulses.Pulse:
-    """The pulse a ``[pulse]`` table describes (CSV paths relative to ``source``'s folder),
-    refused if outside physical sense (:func:`seatopt.physics.plausible.check_pulse`)."""
+    """The pulse a ``[pulse]`` table describes, refused if outside physical sense.
+
+    Parameters
+    ----------
+    p : PulseSpec
+        The validated table: a preset, a shape or a CSV record.
+    source : str
+        The problem file's path; a CSV path is relative to its folder (to the working
+        folder if empty).
+    g : float
+        Metres per second squared per g (default 9.80665): the unit of the accelerations
+        in g of a preset pulse or of a CSV record.
+    where : str
+        The table's dotted key in the file (``pulse``, ``load_cases[0].pulse``), which an
+        error names.
+
+    Returns
+    -------
+    seatopt.physics.pulses.Pulse
+        The floor pulse, in SI, checked by :func:`seatopt.physics.plausible.check_pulse`.
+
+    Raises
+    ------
+    ValueError
+        Naming ``where`` and the key that is missing or out of range.
+    """
     try:
         pulse = _pulse(p, source, g)
     except ValueError as exc:  # name the table the pulse came from
@@ -252,19 +364,21 @@ def _pulse(p: PulseSpec, source: str, g: float) -> pulses.Pulse:
             if p.column is not None
             else (round(p.delta_v / 0.3048) if p.delta_v is not None else 80)
         )
-        kw = dict(
-            category=p.category,
-            delta_v=column,
-            direction=p.direction,
-            secondary_start=p.secondary_start,
-            shape=p.shape or pulses.TABLE_I_RISE,
-            g=g,
-        )
-        if p.deceleration == "both":
-            return pulses.sequence(
-                pulses.table_i(**kw), pulses.table_i(**kw, deceleration="second"), gap=p.gap
+
+        def preset(deceleration: str) -> pulses.Pulse:
+            return pulses.table_i(
+                category=p.category,
+                delta_v=column,
+                direction=p.direction,
+                deceleration=deceleration,
+                secondary_start=p.secondary_start,
+                shape=p.shape or pulses.TABLE_I_RISE,
+                g=g,
             )
-        return pulses.table_i(**kw, deceleration=p.deceleration)
+
+        if p.deceleration == "both":
+            return pulses.sequence(preset("first"), preset("second"), gap=p.gap)
+        return preset(p.deceleration)
     if p.kind == "cfr_562":
         return pulses.cfr_562(p.part, p.test, p.seat, g=g)
     if p.kind == "csv":
@@ -272,25 +386,29 @@ def _pulse(p: PulseSpec, source: str, g: float) -> pulses.Pulse:
             raise ValueError("pulse.path (the CSV file) is required for kind = 'csv'")
         base_dir = Path(source).parent if source else Path(".")
         return pulses.from_csv(base_dir / p.path, g=g)
-    need = {
-        "half_sine": ("peak", "duration"),
-        "trapezoid": ("peak", "rise"),
-        "triangle": ("peak", "rise", "delta_v"),
-    }[p.kind]
-    missing = [k for k in need if getattr(p, k) is None]
-    if missing:
-        raise ValueError(f"pulse.{missing[0]} is required for kind = {p.kind!r}")
     if p.kind == "half_sine":
-        base: pulses.Pulse = pulses.HalfSine(p.peak, p.duration)
+        peak, duration = _required(p, "peak", "duration")
+        base: pulses.Pulse = pulses.HalfSine(peak, duration)
     elif p.kind == "trapezoid":
-        base = pulses.trapezoid(p.peak, p.rise, p.dwell, p.decay, p.shape or "linear")
+        peak, rise = _required(p, "peak", "rise")
+        base = pulses.trapezoid(peak, rise, p.dwell, p.decay, p.shape or "linear")
     else:
-        base = pulses.triangle(p.peak, p.rise, p.delta_v)
+        peak, rise, delta_v = _required(p, "peak", "rise", "delta_v")
+        base = pulses.triangle(peak, rise, delta_v)
     if not p.secondary:
         return base
     return pulses.composite(
         base, *(pulses.HalfSine(s.peak, s.duration, s.start) for s in p.secondary)
     )
+
+
+def _required(p: PulseSpec, *keys: str) -> list[float]:
+    """The values of a shape's keys, the first one missing refused by name."""
+    values: list[float | None] = [getattr(p, k) for k in keys]
+    for key, value in zip(keys, values, strict=True):
+        if value is None:
+            raise ValueError(f"pulse.{key} is required for kind = {p.kind!r}")
+    return [v for v in values if v is not None]
 
 
 # --------------------------------------------------------------------------- sizing problems
@@ -361,11 +479,15 @@ class MassModelSpec(Strict):
 
 
 class ObjectiveSpec(Strict):
+    """What a sizing problem minimizes: the peak deceleration or the seat's mass model."""
+
     minimize: Literal["peak_g", "mass"] = "peak_g"
     mass_model: MassModelSpec = MassModelSpec()
 
 
 class OptionsSpec(Strict):
+    """How the optimum is sought: the transcription, its intervals, the starts, a polish."""
+
     method: Literal["collocation", "shooting"] = "collocation"
     intervals: int = Field(default=60, ge=10, le=2000)
     starts: int = Field(default=3, ge=1, le=50)
@@ -373,7 +495,39 @@ class OptionsSpec(Strict):
 
 
 class SizingProblem(Strict):
-    """A validated sizing problem (see docs/problem-format.md)."""
+    """A validated sizing problem: the axes to size, the load cases that load them, the
+    objective and the solver's options (format in ``docs/problem-format.md``).
+
+    What :func:`load_sizing` returns for a file with an ``[axes]`` table; every quantity
+    is held in SI, and :func:`build_sizing` turns it into the solver's
+    :class:`~seatopt.sizing.Sizing`.
+
+    Parameters
+    ----------
+    title : str
+        A line naming the problem, for printed results, figures and reports.
+    occupant : Occupant
+        The occupant's mass (kg, default 200 lb) and whether its weight acts.
+    axes : dict
+        One :class:`AxisSpec` per axis sized (``longitudinal``, ``lateral``,
+        ``vertical``): its force-law family, fixed parameters and design variables
+        (SI), and its stroke (m), peak (m/s²) and DRI limits.
+    load_cases : tuple of LoadCaseSpec
+        At least one: a pulse on one axis, with its secondary fixed or at its worst start.
+    objective : ObjectiveSpec
+        The peak deceleration or the seat's mass (by its mass model) to minimize.
+    options : OptionsSpec
+        The solver's transcription, intervals, number of starts and polish.
+    robust : dict, optional
+        The ``[robust]`` table as written, the uncertainty model of a Monte Carlo study
+        (validated by :func:`seatopt.studies.robust.robust_model`).
+    pareto : dict, optional
+        The ``[pareto]`` table as written, a front's defaults (validated by
+        :mod:`seatopt.studies.pareto`).
+    source : str
+        The path of the file the problem was read from (set by :func:`load_sizing`),
+        which errors name and CSV paths are relative to.
+    """
 
     title: str = ""
     occupant: Occupant = Occupant()
@@ -390,17 +544,56 @@ class SizingProblem(Strict):
 
 
 def load_sizing(path: str | Path) -> SizingProblem:
-    """Read and validate a sizing problem file; raises :class:`ProblemError`."""
+    """Read and validate a sizing problem file.
+
+    The problem is built once (:func:`build_sizing`), so that an inconsistency between its
+    tables (a load case on an axis not given, a parameter the law does not have) is
+    refused here, with the file's name.
+
+    Parameters
+    ----------
+    path : str or Path
+        The sizing problem file (TOML with ``[axes]`` and ``[[load_cases]]``).
+
+    Returns
+    -------
+    SizingProblem
+        The validated problem, quantities in SI.
+
+    Raises
+    ------
+    ProblemError
+        Naming the file, the key and the rule broken; also for a file without ``[axes]``,
+        which :func:`load` reads.
+    """
     return _load(path, SizingProblem, build_sizing)
 
 
 def is_sizing(path: str | Path) -> bool:
-    """Whether a problem file is a sizing problem (it has ``[axes]``)."""
+    """Whether a problem file is a sizing problem, so that a verb can read either kind.
+
+    Parameters
+    ----------
+    path : str or Path
+        A problem file (TOML).
+
+    Returns
+    -------
+    bool
+        True if it has an ``[axes]`` table (read it with :func:`load_sizing`), False if
+        not (read it with :func:`load`).
+
+    Raises
+    ------
+    ProblemError
+        If the file cannot be read or is not TOML.
+    """
     return "axes" in read_toml(Path(path))
 
 
-def _param(value: Any, key: str, where: str, mass: float):
-    """A fixed SI value or a :class:`solve.Var` from a number, a string or {min, max}."""
+def _param(value: Any, key: str, where: str, mass: float) -> float | Var:
+    """A fixed SI value or a :class:`~seatopt.sizing.Var` from a number, a string or
+    {min, max}."""
     from .sizing import Var
 
     dim = _PARAM_DIMENSION[key]
@@ -434,7 +627,7 @@ def _param(value: Any, key: str, where: str, mass: float):
     return one(value, "")
 
 
-def _family(spec: FamilySpec, where: str, mass: float, source: str):
+def _family(spec: FamilySpec, where: str, mass: float, source: str) -> StrengthFamily:
     """The :class:`~seatopt.physics.family.StrengthFamily` of an axis's ``family`` table."""
     from .physics.family import StrengthFamily
 
@@ -459,16 +652,19 @@ def _family(spec: FamilySpec, where: str, mass: float, source: str):
         except ValueError as exc:
             raise ValueError(f"{name}.strength[{i}]: {exc}") from None
         forces.append(number * mass if kind == "acceleration" else number)
-    return StrengthFamily(f, forces, source=name)
+    return StrengthFamily(np.asarray(f, dtype=float), np.asarray(forces, dtype=float), source=name)
 
 
-def _check_plateau(params: dict, where: str, mass: float) -> None:
+def _check_plateau(params: dict[str, float | Var], where: str, mass: float) -> None:
     """Refuse a plateau that lies above every strength the axis allows: an elastic–plastic
-    seat's plateau is at most its strength (:class:`seatopt.seats.ElasticPlastic`)."""
+    seat's plateau is at most its strength (:class:`seatopt.physics.seats.ElasticPlastic`)."""
+    from .sizing import Var
+
     if "plateau" not in params or "strength" not in params:
         return
-    low = getattr(params["plateau"], "lo", params["plateau"])
-    high = getattr(params["strength"], "hi", params["strength"])
+    plateau, strength = params["plateau"], params["strength"]
+    low = plateau.lo if isinstance(plateau, Var) else plateau
+    high = strength.hi if isinstance(strength, Var) else strength
     if low > high:
         raise ValueError(
             f"{where}.plateau: its least value ({low / (mass * G0):.4g} g, {low:.6g} N) lies "
@@ -477,8 +673,32 @@ def _check_plateau(params: dict, where: str, mass: float) -> None:
         )
 
 
-def build_sizing(problem: SizingProblem):
-    """The :class:`solve.Sizing` a sizing problem file describes."""
+def build_sizing(problem: SizingProblem) -> Sizing:
+    """The solver's model of a sizing problem.
+
+    Each axis's parameters become fixed values or :class:`~seatopt.sizing.Var` design
+    variables (forces in g times the occupant's mass), its limits default to the axis's
+    (12 in of stroke longitudinally and laterally, 8 in and 20 g vertically), and each
+    load case's pulse is built and checked.
+
+    Parameters
+    ----------
+    problem : SizingProblem
+        A problem read by :func:`load_sizing`.
+
+    Returns
+    -------
+    seatopt.sizing.Sizing
+        The axes, load cases, occupant mass, objective, mass model and transcription that
+        :func:`seatopt.sizing.solve` takes.
+
+    Raises
+    ------
+    ValueError
+        Naming the key that is missing, contradicts another or names no axis.
+    ProblemError
+        For ``minimize = "mass"`` without a mass model.
+    """
     from .sizing import FAMILIES, Axis, LoadCase, MassModel, Sizing
     from .sizing.transcribe import Collocation, MultipleShooting
 
@@ -486,7 +706,7 @@ def build_sizing(problem: SizingProblem):
     axes = []
     for name, spec in problem.axes.items():
         where = f"axes.{name}"
-        params = {}
+        params: dict[str, float | Var] = {}
         for key in FAMILIES[spec.law]:
             value = getattr(spec, key)
             if value is not None:
@@ -533,7 +753,7 @@ def build_sizing(problem: SizingProblem):
             )
         )
     names = {a.name for a in axes}
-    cases = []
+    cases: list[LoadCase] = []
     for i, lc in enumerate(problem.load_cases):
         if lc.name in [c.name for c in cases]:
             raise ValueError(f"load_cases[{i}].name: {lc.name!r} names two load cases")
@@ -556,7 +776,7 @@ def build_sizing(problem: SizingProblem):
     model = MassModel(mm.base, mm.per_strength, mm.specific_energy, mm.per_stiffness)
     if problem.objective.minimize == "mass" and not model.priced:
         raise ProblemError(
-            f"{problem.source}: objective.mass_model: minimize = \"mass\" needs a mass model "
+            f'{problem.source}: objective.mass_model: minimize = "mass" needs a mass model '
             "(base, per_strength, specific_energy or per_stiffness); without one every seat "
             "weighs 0 kg"
         )

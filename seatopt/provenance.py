@@ -34,13 +34,43 @@ def _sha256(path: str | Path) -> str | None:
 
 
 def run_options(args: Any) -> dict[str, Any]:
-    """The options of a command line (an ``argparse.Namespace``) that decide its answers."""
+    """The options of a command line that decide its answers.
+
+    Where a run writes, how many processes it uses, whether it resumes and how it prints
+    or draws do not change its answers, nor does the problem file's path (:func:`study`
+    holds its content): they are left out, so that a run differing only in them resumes
+    the same study.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line (any object whose :func:`vars` are its options).
+
+    Returns
+    -------
+    dict
+        The deciding options by name, in alphabetical order, with their parsed values.
+    """
     return {k: v for k, v in sorted(vars(args).items()) if k not in _NOT_DECIDING}
 
 
 def study(problem: str | Path | None, options: dict[str, Any]) -> dict[str, Any]:
-    """The fields that decide a run's answers: seatopt's version, the problem file's
-    SHA-256 and the options (JSON values)."""
+    """The fields that decide a run's answers, which a checkpoint must match to resume.
+
+    Parameters
+    ----------
+    problem : str, Path or None
+        The problem file; None for a run without one.
+    options : dict
+        The deciding options (:func:`run_options`), with JSON values.
+
+    Returns
+    -------
+    dict
+        ``seatopt`` (the version), ``problem_sha256`` (the hex SHA-256 of the file's
+        bytes; None without a file or if it cannot be read) and ``options`` (sorted by
+        name).
+    """
     return {
         "seatopt": __version__,
         "problem_sha256": None if problem is None else _sha256(problem),
@@ -49,8 +79,22 @@ def study(problem: str | Path | None, options: dict[str, Any]) -> dict[str, Any]
 
 
 def provenance(problem: str | Path | None, options: dict[str, Any]) -> dict[str, Any]:
-    """The record an output file carries: :func:`study`, the problem's path, the date
-    (UTC, ISO 8601) and the platform (Python, operating system, machine)."""
+    """The record an output file carries of the run that wrote it.
+
+    Parameters
+    ----------
+    problem : str, Path or None
+        The problem file; None for a run without one.
+    options : dict
+        The deciding options (:func:`run_options`), with JSON values.
+
+    Returns
+    -------
+    dict
+        The fields of :func:`study`, then ``problem`` (the path as given, or None),
+        ``date`` (UTC, ISO 8601, to the second) and ``platform`` (the Python version, the
+        operating system and the machine).
+    """
     now = datetime.datetime.now(datetime.UTC).replace(microsecond=0)
     return {
         **study(problem, options),
@@ -69,7 +113,22 @@ def _short(sha: str | None) -> str:
 
 
 def study_differences(saved: dict[str, Any], current: dict[str, Any]) -> list[str]:
-    """What differs between two studies, one phrase per field (empty if the same)."""
+    """What differs between two studies, for the message that refuses a resume.
+
+    Parameters
+    ----------
+    saved : dict
+        The study a checkpoint was written by (:func:`study`).
+    current : dict
+        The study of the run that would resume it.
+
+    Returns
+    -------
+    list of str
+        One phrase per field that differs, e.g. ``"option points (12 then, 20 now)"``:
+        the version, the problem file's content (by a short hash), then each option by
+        name; empty if the two are the same study.
+    """
     out = []
     for key in ("seatopt", "problem_sha256"):
         if saved.get(key) != current.get(key):

@@ -96,7 +96,18 @@ def _check_cfc(cfc: Any) -> int:
 
 
 def min_sample_rate(cfc: int) -> float:
-    """Least sample rate (Hz) accepted for a class: 6 × F_N (see the module docstring)."""
+    """Least sample rate accepted for a class: 6 × F_N (see the module docstring).
+
+    Parameters
+    ----------
+    cfc : {60, 180, 600, 1000}
+        Channel frequency class (SAE J211).
+
+    Returns
+    -------
+    float
+        The least sample rate, Hz (600 Hz for CFC 60).
+    """
     return 6.0 * F_N[_check_cfc(cfc)]
 
 
@@ -123,7 +134,22 @@ def _check_rate(fs: float, cfc: int, where: str = "record") -> None:
 
 
 def cfc_coefficients(cfc: int, fs: float) -> tuple[np.ndarray, np.ndarray]:
-    """(b, a) of J211's 2-pole section for scipy (``a = [1, −b₁, −b₂]``), Appendix C."""
+    """The coefficients of J211's 2-pole section for scipy's filters (Appendix C).
+
+    Parameters
+    ----------
+    cfc : {60, 180, 600, 1000}
+        Channel frequency class (SAE J211).
+    fs : float
+        Sample rate, Hz; at least :func:`min_sample_rate`.
+
+    Returns
+    -------
+    b : numpy.ndarray
+        Numerator (a₀, a₁, a₂) in J211's notation.
+    a : numpy.ndarray
+        Denominator (1, −b₁, −b₂) in J211's notation.
+    """
     _check_cfc(cfc)
     _check_rate(fs, cfc, "cfc filter")
     wd = 2.0 * math.pi * cfc * _DESIGN_FACTOR
@@ -136,8 +162,24 @@ def cfc_coefficients(cfc: int, fs: float) -> tuple[np.ndarray, np.ndarray]:
 
 
 def cfc_response(cfc: int, fs: float, f: np.ndarray) -> np.ndarray:
-    """Magnitude (dB) of the phaseless CFC filter at frequencies ``f`` (Hz): |H(f)|² of the
-    2-pole section, since the forward and backward passes multiply H by its conjugate."""
+    """Magnitude of the phaseless CFC filter: |H(f)|² of the 2-pole section.
+
+    The forward and backward passes multiply the section's response H by its conjugate.
+
+    Parameters
+    ----------
+    cfc : {60, 180, 600, 1000}
+        Channel frequency class (SAE J211).
+    fs : float
+        Sample rate, Hz.
+    f : numpy.ndarray
+        Frequencies at which to evaluate the response, Hz.
+
+    Returns
+    -------
+    numpy.ndarray
+        The gain at each frequency, dB (about −3 dB at F_N).
+    """
     b, a = cfc_coefficients(cfc, fs)
     _, h = freqz(b, a, worN=np.asarray(f, dtype=float), fs=fs)
     return 20.0 * np.log10(np.abs(h) ** 2)
@@ -148,8 +190,23 @@ def cfc_filter(
 ) -> np.ndarray:
     """Filter a record with SAE J211 channel frequency class ``cfc`` (zero phase).
 
-    Give the sample rate ``fs`` (Hz) or the time column ``t`` (s, equally spaced).  End
-    handling: odd reflection over 1.5/CFC s at each end (module docstring).
+    End handling: odd reflection over 1.5/CFC s at each end (module docstring).
+
+    Parameters
+    ----------
+    a : numpy.ndarray
+        The record's samples (any unit; the filter is linear), equally spaced in time.
+    cfc : {60, 180, 600, 1000}
+        Channel frequency class (SAE J211).
+    fs : float, optional
+        Sample rate, Hz; give it or ``t``.
+    t : numpy.ndarray, optional
+        Time column, s, equally spaced; the sample rate is read from it.
+
+    Returns
+    -------
+    numpy.ndarray
+        The filtered samples, in the unit of ``a``.
     """
     x = np.asarray(a, dtype=float)
     if t is not None:
@@ -166,9 +223,25 @@ def cfc_filter(
 def read_record(
     source: Any, fs: float | None = None, g: float = G0
 ) -> tuple[np.ndarray, np.ndarray]:
-    """A record as (t, a) in SI: a CSV path (units in the header, via
-    :func:`seatopt.pulses.from_csv`), an array of decelerations (m/s²) with a sample rate
-    ``fs`` (Hz), or a (t, a) pair."""
+    """A record as (t, a) in SI, checked for J211 filtering (equal steps, 16 samples or more).
+
+    Parameters
+    ----------
+    source : str, Path, array_like or tuple
+        A CSV path (units in the header, via :func:`seatopt.pulses.from_csv`), an array of
+        decelerations (m/s²) sampled at ``fs``, or a (t, a) pair (s, m/s²).
+    fs : float, optional
+        Sample rate of an array record, Hz.
+    g : float
+        Standard gravity, m/s² per g, for a CSV column in g.
+
+    Returns
+    -------
+    t : numpy.ndarray
+        Sample times, s.
+    a : numpy.ndarray
+        Floor deceleration, m/s².
+    """
     if isinstance(source, str | Path):
         rec = from_csv(source, g=g)
         t, a = rec.time, rec.values
@@ -205,21 +278,33 @@ def _model(p: np.ndarray, t: np.ndarray, k: int) -> np.ndarray:
 class FitResult:
     """The identified pulse (NACA Report 1332, Fig. 1 as a tool).
 
-    Attributes
+    Parameters
     ----------
     pulse : Composite
         Trapezoid base plus half-sine secondaries, times from the base pulse's onset.
     t0 : float
         Record time of the base onset (s): ``pulse(t − t0)`` overlays the record.
-    base : Trapezoid;  secondaries : list of HalfSine (both in ``pulse``'s time).
+    base : Trapezoid
+        The base pulse, in ``pulse``'s time.
+    secondaries : list of HalfSine
+        The secondary pulses kept, in ``pulse``'s time, by start.
     residual : float
         RMS of (filtered record − filtered model), m/s².
-    delta_v_record, delta_v_fit : float
-        ∫a dt of the filtered record and of the fitted pulse, m/s.
-    bic : dict
-        BIC against the number of secondaries tried (the cardinality rule).
-    t, raw, filtered : ndarray
-        The record, as read and as filtered.  cfc : int.
+    delta_v_record : float
+        ∫a dt of the filtered record, m/s.
+    delta_v_fit : float
+        ∫a dt of the fitted pulse, m/s (Eq. 6a per component).
+    bic : dict of int to float
+        Bayesian information criterion against the number of secondaries tried (the
+        cardinality rule picks the least).
+    t : numpy.ndarray
+        The record's sample times, s.
+    raw : numpy.ndarray
+        The record's deceleration as read, m/s².
+    filtered : numpy.ndarray
+        The record's deceleration filtered at ``cfc``, m/s².
+    cfc : int
+        Channel frequency class of the filter applied before the fit.
     """
 
     pulse: Composite
@@ -236,11 +321,34 @@ class FitResult:
     cfc: int
 
     def model(self, t: np.ndarray) -> np.ndarray:
-        """The fitted pulse on the record's time axis."""
+        """The fitted pulse on the record's time axis.
+
+        Parameters
+        ----------
+        t : numpy.ndarray
+            Record times, s.
+
+        Returns
+        -------
+        numpy.ndarray
+            The fitted pulse's deceleration at ``t``, m/s².
+        """
         return self.pulse(np.asarray(t) - self.t0)
 
     def to_toml(self, g: float = G0) -> str:
-        """A ``[pulse]`` table for problem files (docs/problem-format.md)."""
+        """A ``[pulse]`` table for problem files (docs/problem-format.md).
+
+        Parameters
+        ----------
+        g : float
+            Standard gravity, m/s² per g: peaks are written in g.
+
+        Returns
+        -------
+        str
+            TOML text: the base trapezoid and one ``[[pulse.secondary]]`` per secondary,
+            headed by comments on the fit's filter, onset, ΔV and residual.
+        """
         b = self.base
         lines = [
             f"# identified from a record: CFC {self.cfc}, base onset at {self.t0:.6g} s,",
@@ -271,7 +379,8 @@ class FitResult:
 def _atoms(t: np.ndarray, t_lo: float, t_hi: float):
     """Unit trapezoid and half-sine atoms over the record's active span [t_lo, t_hi]."""
     span = t_hi - t_lo
-    params, cols = [], []
+    params: list[tuple[str, *tuple[float, ...]]] = []  # ("trap", ...) or ("sine", ...)
+    cols: list[np.ndarray] = []
     for frac in np.linspace(-0.1, 0.2, 7):
         s0 = max(t_lo + frac * span, float(t[0]))
         for total in np.linspace(0.6, 1.2, 7) * span:
@@ -395,6 +504,8 @@ def fit_pulse(
     Returns
     -------
     FitResult
+        The identified pulse, its onset in the record's time, the residual, ΔV of record
+        and fit, and the record as read and as filtered.
 
     Raises
     ------
@@ -442,7 +553,7 @@ def fit_pulse(
     fits, bic = {}, {}
     for k in range(len(secs) + 1):
         fits[k], bic[k] = _refine(td, yd, fsd, cfc, base, secs[:k], dv_rec)
-    k = min(bic, key=bic.get)
+    k = min(bic, key=bic.__getitem__)
     fit = _result(fits[k], k, tt, aa, y, fs_rec, cfc, dv_rec, bic, prune)
     return replace(fit, t=fit.t + origin, t0=fit.t0 + origin)
 
@@ -478,7 +589,22 @@ def _result(p, k, t, raw, y, fs, cfc, dv_rec, bic, prune) -> FitResult:
 
 
 def plot_fit(fit: FitResult, title: str = "", g: float = G0):
-    """Raw, filtered and fitted record with the fitted components (a matplotlib Figure)."""
+    """Raw, filtered and fitted record with the fitted components.
+
+    Parameters
+    ----------
+    fit : FitResult
+        A result of :func:`fit_pulse`.
+    title : str
+        The figure's title (default: the fit's ΔV and residual).
+    g : float
+        Standard gravity, m/s² per g: decelerations are plotted in g.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (Agg backend, nothing shown).
+    """
     import matplotlib
 
     matplotlib.use("Agg")

@@ -1,12 +1,13 @@
 """Every public object of seatopt documents itself in the numpydoc format.
 
-The public objects of a module are those it names in ``__all__``, or, where it has none, the
-functions and classes it defines without a leading underscore; with each class come its
-public methods and properties.  Each is checked by :func:`numpydoc.validate.validate` for the
-errors in :data:`CHECKS`: a docstring at all, a summary, every parameter documented (and none
-that does not exist), with a description, and a Returns section where the object returns a
-value.  The main entry points (:data:`ENTRY_POINTS`) carry an Examples section too, and every
-example in the package runs (:func:`test_examples_run`), so an example cannot go stale.
+The public objects of a module are those it names in ``__all__``, or, where it has none,
+the functions and classes it defines without a leading underscore; with each class come
+its public methods and properties, inherited ones included.  Each is checked by
+:func:`numpydoc.validate.validate` for the errors in :data:`CHECKS`: a docstring at all, a
+summary, every parameter documented (and none that does not exist), with a description,
+and a Returns section where the object returns a value.  The main entry points
+(:data:`ENTRY_POINTS`) carry an Examples section too, and every example in the package
+runs (:func:`test_examples_run`), so an example cannot go stale.
 """
 
 from __future__ import annotations
@@ -74,11 +75,22 @@ def _public(module_name: str) -> Iterator[str]:
         qualified = f"{value.__module__}.{value.__qualname__}"
         yield qualified
         if inspect.isclass(value):
-            for member, attr in vars(value).items():
-                if not member.startswith("_") and (
-                    inspect.isfunction(attr) or isinstance(attr, property)
-                ):
-                    yield f"{qualified}.{member}"
+            yield from _members(value)
+
+
+def _members(cls: type) -> Iterator[str]:
+    """A class's public methods and properties, those it inherits from seatopt's own
+    (private) base classes included, each named where it is defined."""
+    seen = set()
+    for owner in cls.__mro__:
+        if not owner.__module__.startswith(seatopt.__name__):
+            continue
+        for member, attr in vars(owner).items():
+            if member in seen or member.startswith("_"):
+                continue
+            seen.add(member)
+            if inspect.isfunction(attr) or isinstance(attr, property):
+                yield f"{owner.__module__}.{owner.__qualname__}.{member}"
 
 
 def _defined_here(module, value) -> bool:
@@ -99,14 +111,22 @@ def test_public_docstrings_follow_numpydoc(module_name):
 @pytest.mark.parametrize("name", ENTRY_POINTS)
 def test_entry_points_have_examples(name):
     """A user's first call shows how it is made."""
-    result = numpydoc_validate.validate(name)
-    assert result["examples"], f"{name} has no Examples section"
+    codes = {code for code, _ in numpydoc_validate.validate(name)["errors"]}
+    assert "EX01" not in codes, f"{name} has no Examples section"
 
 
 def _examples() -> list[doctest.DocTest]:
+    """The examples of every module, private ones included: a public function defined in a
+    private module (``physics.batch._api.worst_case``) is found only through its own module."""
     finder = doctest.DocTestFinder(exclude_empty=True)
     tests = []
-    for module_name in _modules():
+    names = [seatopt.__name__]
+    names += [
+        m.name
+        for m in pkgutil.walk_packages(seatopt.__path__, f"{seatopt.__name__}.")
+        if not m.name.endswith(".__main__")  # importing it runs the command
+    ]
+    for module_name in names:
         module = importlib.import_module(module_name)
         tests.extend(t for t in finder.find(module) if t.examples)
     return tests

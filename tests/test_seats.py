@@ -252,7 +252,7 @@ def test_smooth_plateau_drop_bound():
     # |J|/2 from the step plus (k − h)·δ·ln 2 from the coincident ramp and the contact clip
     bound = abs(J) / 2 + (K - H) * DELTA * LN2 + K * DELTA * LN2
     assert err.max() <= bound * (1 + 1e-9)
-    assert err.max() > 0.4 * abs(J)  # far beyond k·δ·ln 2 = 13.9 N: the old claim was wrong
+    assert err.max() > 0.4 * abs(J)  # far beyond k·δ·ln 2 = 13.9 N: a jump is not a kink
     # and exponentially small away: |J| e^(−d/δ) + the ramp terms
     d = np.minimum(np.abs(u - x_d), u)
     away = d >= 3 * DELTA

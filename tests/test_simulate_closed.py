@@ -236,7 +236,7 @@ def test_long_record_in_closed_form_matches_dop853_restarted_at_every_sample(nam
 
     A contact from rest where the record starts to ramp is the exception: the distortion
     leaves zero like (t − t_c)³, and the event fires once it leaves the round-off band
-    (seatopt.physics.batch._kernel.NOISE, 1e-13 of its change over the step),
+    (seatopt.physics.batch._roots.NOISE, 1e-13 of its change over the step),
     (1e-13)^(1/3) ≈ 5e-5 of a step after t_c: 3e-8 s here, at a distortion of 1e-24 m.
     It is held to 1e-4 of the record's sample spacing instead."""
     seat, weight = _RECORD_SEATS[name]

@@ -15,8 +15,9 @@ from seatopt import pulses
 from seatopt.problem import build_sizing, load_sizing
 from seatopt.sizing import Axis, LoadCase, Sizing, Var, solve
 from seatopt.sizing.exact import exact_row, reference_run
+from seatopt.sizing.ipopt import _IterationCap
 from seatopt.sizing.model import design_values, free_variables
-from seatopt.sizing.nlp import NLP, _IterationCap, scenarios
+from seatopt.sizing.nlp import NLP, scenarios
 from seatopt.sizing.pipeline import _axis_problems
 
 M = 90.718474

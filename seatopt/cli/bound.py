@@ -17,7 +17,14 @@ __all__ = ["register", "run"]
 
 
 def register(subparsers: Any) -> None:
-    """Add the ``bound`` verb to the ``seatopt`` command's subparsers."""
+    """Add the ``bound`` verb, its arguments and its handler :func:`run`.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``ArgumentParser.add_subparsers`` returned for the ``seatopt`` command
+        (:func:`seatopt.cli.main`), to which the verb's parser is added.
+    """
     p = add_verb(subparsers, "bound")
     p.add_argument(
         "problem",
@@ -40,8 +47,25 @@ def run(args: argparse.Namespace) -> int:
     limits; a secondary at its worst start is bounded at its nominal start, a lower bound
     for the worst one too (every seat's worst-start peak is at least its peak there).
 
-    The exit code is 1 if a stroke and a peak are given (or are the axis's) and no seat
-    can meet both, else 0.
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``problem`` (the file), ``stroke`` and ``peak`` (strings
+        with units, or None), ``dt`` (the bounds' time step, with units) and ``json``.
+
+    Returns
+    -------
+    int
+        The exit code: 1 if a stroke and a peak are given (or are the axis's) and no seat
+        can meet both, else 0.
+
+    Raises
+    ------
+    ValueError
+        For a plain problem without ``--stroke`` or ``--peak``, a flag's value that is not
+        a quantity of its kind, or a problem file that cannot be used
+        (:class:`~seatopt.problem.ProblemError`); :func:`seatopt.cli.main` prints it in
+        one line with exit code 2.
     """
     dt = parse(args.dt, "time", "--dt")
     S = None if args.stroke is None else parse(args.stroke, "length", "--stroke")
@@ -57,16 +81,16 @@ def run(args: argparse.Namespace) -> int:
         cases = [("", build_pulse(problem), kw, S, P)]
         title = problem.title
     else:
-        problem = load_sizing(args.problem)
-        sizing = build_sizing(problem)
+        sizing_problem = load_sizing(args.problem)
+        sizing = build_sizing(sizing_problem)
         cases = []
         for case in sizing.load_cases:
             axis = sizing.axis(case.axis)
             kw = dict(mass=sizing.mass, weight=case.weight, dt=dt)
-            stroke = axis.stroke_limit if S is None else S
-            peak = axis.peak_limit if P is None else P
+            stroke: float | None = axis.stroke_limit if S is None else S
+            peak: float | None = axis.peak_limit if P is None else P
             cases.append((case.name, case.pulse, kw, stroke, peak))
-        title = problem.title
+        title = sizing_problem.title
     out: dict[str, Any] = {"problem": str(args.problem), "title": title, "load_cases": []}
     code = 0
     blocks = []

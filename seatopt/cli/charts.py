@@ -14,7 +14,14 @@ __all__ = ["register", "run"]
 
 
 def register(subparsers: Any) -> None:
-    """Add the ``charts`` verb to the ``seatopt`` command's subparsers."""
+    """Add the ``charts`` verb, its arguments and its handler :func:`run`.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``ArgumentParser.add_subparsers`` returned for the ``seatopt`` command
+        (:func:`seatopt.cli.main`), to which the verb's parser is added.
+    """
     p = add_verb(subparsers, "charts")
     p.add_argument(
         "--out", help="output folder (default out/charts; make charts: reports/naca1332)"
@@ -23,8 +30,18 @@ def register(subparsers: Any) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    """Write the charts, their data and README.md, and print how long each took (the exit
-    code is 0)."""
+    """Write the charts, their data and README.md, and print how long each took.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``out``, the folder to write into (None: ``out/charts``).
+
+    Returns
+    -------
+    int
+        The exit code, 0; a chart that cannot be computed or written raises instead.
+    """
     t0 = time.perf_counter()
     out = args.out or default_out("charts")
     timings = write_charts(out)

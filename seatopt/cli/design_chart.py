@@ -15,7 +15,14 @@ __all__ = ["register", "run"]
 
 
 def register(subparsers: Any) -> None:
-    """Add the ``design-chart`` verb to the ``seatopt`` command's subparsers."""
+    """Add the ``design-chart`` verb, its arguments and its handler :func:`run`.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``ArgumentParser.add_subparsers`` returned for the ``seatopt`` command
+        (:func:`seatopt.cli.main`), to which the verb's parser is added.
+    """
     p = add_verb(subparsers, "design-chart")
     p.add_argument(
         "config", help="design-chart file (TOML), e.g. problems/design-chart-transport-80.toml"
@@ -29,8 +36,17 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     """Compute the chart, print its table and write the PNG and CSVs.
 
-    The exit code is 2 for a configuration that cannot be used (the message names the
-    file), else 0.
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``config`` (the design-chart file) and ``out`` (the
+        folder to write into; None: ``out/design-chart-<config name>``).
+
+    Returns
+    -------
+    int
+        The exit code: 2 for a configuration that cannot be used (the message, on
+        standard error, names the file), else 0.
     """
     try:
         config = load(args.config)

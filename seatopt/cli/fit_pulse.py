@@ -18,7 +18,14 @@ __all__ = ["register", "run"]
 
 
 def register(subparsers: Any) -> None:
-    """Add the ``fit-pulse`` verb to the ``seatopt`` command's subparsers."""
+    """Add the ``fit-pulse`` verb, its arguments and its handler :func:`run`.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``ArgumentParser.add_subparsers`` returned for the ``seatopt`` command
+        (:func:`seatopt.cli.main`), to which the verb's parser is added.
+    """
     p = add_verb(subparsers, "fit-pulse")
     p.add_argument("record", help="CSV record with units in the header, e.g. 'time (ms), a (g)'")
     p.add_argument("--cfc", type=int, default=60, choices=CFC_CLASSES, help="J211 class")
@@ -37,7 +44,18 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     """Fit the record, print its ``[pulse]`` table (or the fit's JSON), write ``--out``.
 
-    The exit code is 2 for a record that cannot be fitted (the message names it), else 0.
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``record`` (the CSV file), ``cfc`` (the SAE J211 filter
+        class), ``max_secondaries``, ``out`` (the TOML file to write, or None), ``plot``
+        (the PNG, or None: beside ``out``) and ``json``.
+
+    Returns
+    -------
+    int
+        The exit code: 2 for a record that cannot be read or fitted (the message, on
+        standard error, names it), else 0.
     """
     try:
         fit = fit_pulse(args.record, cfc=args.cfc, max_secondaries=args.max_secondaries)

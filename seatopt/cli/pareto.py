@@ -28,7 +28,14 @@ __all__ = ["register", "run"]
 
 
 def register(subparsers: Any) -> None:
-    """Add the ``pareto`` verb to the ``seatopt`` command's subparsers."""
+    """Add the ``pareto`` verb, its arguments and its handler :func:`run`.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``ArgumentParser.add_subparsers`` returned for the ``seatopt`` command
+        (:func:`seatopt.cli.main`), to which the verb's parser is added.
+    """
     p = add_verb(subparsers, "pareto")
     p.add_argument("problem", help="sizing problem (TOML)")
     p.add_argument("--x", help="quantity on the x axis: stroke, peak_g or mass (default stroke)")
@@ -58,8 +65,26 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     """Compute the front, print its points and write its JSON, CSV and figure.
 
-    The exit code is 130 if interrupted (the points done are kept in the checkpoint), 1 if
-    the front has fewer than two points, else 0.
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``problem`` (the sizing file), the front's ``x``, ``y``,
+        ``points`` and ``range`` (None: the ``[pareto]`` table's, else the defaults),
+        ``out``, the switches ``no_optimum``, ``no_limit``, ``cold`` and ``no_check``, and
+        the executor's ``workers``, ``dask`` and ``resume``.
+
+    Returns
+    -------
+    int
+        The exit code: 130 if interrupted (the points done are kept in the checkpoint),
+        1 if the front has fewer than two points, else 0.
+
+    Raises
+    ------
+    ValueError
+        For a sizing problem file (:class:`~seatopt.problem.ProblemError`), a ``[pareto]``
+        setting or a flag's value that cannot be used, the message naming the file and the
+        key or flag; :func:`seatopt.cli.main` prints it in one line with exit code 2.
     """
     problem = load_sizing(args.problem)
     sizing = build_sizing(problem)

@@ -15,7 +15,14 @@ __all__ = ["register", "run"]
 
 
 def register(subparsers: Any) -> None:
-    """Add the ``report`` verb to the ``seatopt`` command's subparsers."""
+    """Add the ``report`` verb, its arguments and its handler :func:`run`.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``ArgumentParser.add_subparsers`` returned for the ``seatopt`` command
+        (:func:`seatopt.cli.main`), to which the verb's parser is added.
+    """
     p = add_verb(subparsers, "report")
     p.add_argument("problem", help="sizing problem (TOML)")
     p.add_argument("--out", help="the report's folder (default out/report-<problem>)")
@@ -31,7 +38,17 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     """Write the report and list the files written.
 
-    The exit code is 130 if interrupted (the points done are kept), else 0.
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``problem`` (the sizing file), ``out`` (the report's
+        folder; None: ``out/report-<problem>``), ``points`` (of its Pareto front) and the
+        executor's ``workers``, ``dask`` and ``resume``.
+
+    Returns
+    -------
+    int
+        The exit code: 130 if interrupted (the points done are kept), else 0.
     """
     out = Path(args.out or default_out("report", args.problem))
     try:

@@ -24,7 +24,14 @@ __all__ = ["register", "run"]
 
 
 def register(subparsers: Any) -> None:
-    """Add the ``robust`` verb to the ``seatopt`` command's subparsers."""
+    """Add the ``robust`` verb, its arguments and its handler :func:`run`.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``ArgumentParser.add_subparsers`` returned for the ``seatopt`` command
+        (:func:`seatopt.cli.main`), to which the verb's parser is added.
+    """
     p = add_verb(subparsers, "robust")
     p.add_argument("problem", help="sizing problem (TOML); its [robust] table is the model")
     p.add_argument(
@@ -46,8 +53,27 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     """Run the study, print its summary (or its JSON) and write ``--out``'s files.
 
-    The exit code is 130 if interrupted (the samples done are kept in ``--out``'s
-    checkpoint), else 0.
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``problem`` (the sizing file, whose ``[robust]`` table is
+        the uncertainty model), ``samples`` and ``seed`` (None: the table's, else the
+        default), ``design`` (a ``result.json``, or None: solve the problem), ``out``,
+        ``json`` and the executor's ``workers``, ``dask`` and ``resume``.
+
+    Returns
+    -------
+    int
+        The exit code: 130 if interrupted (the samples done are kept in ``--out``'s
+        checkpoint), else 0.
+
+    Raises
+    ------
+    ValueError
+        For ``--resume`` without ``--out``, a Dask scheduler that cannot be reached, or a
+        problem file, ``[robust]`` table or design that cannot be used
+        (:class:`~seatopt.problem.ProblemError`); :func:`seatopt.cli.main` prints it in
+        one line with exit code 2.
     """
     problem = load_sizing(args.problem)
     sizing = build_sizing(problem)

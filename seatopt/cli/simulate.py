@@ -17,7 +17,14 @@ __all__ = ["register", "run"]
 
 
 def register(subparsers: Any) -> None:
-    """Add the ``simulate`` verb to the ``seatopt`` command's subparsers."""
+    """Add the ``simulate`` verb, its arguments and its handler :func:`run`.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``ArgumentParser.add_subparsers`` returned for the ``seatopt`` command
+        (:func:`seatopt.cli.main`), to which the verb's parser is added.
+    """
     p = add_verb(subparsers, "simulate")
     p.add_argument("problem", help="problem file (TOML), e.g. problems/transport-80.toml")
     add_outputs(p, "folder for simulation.json, time-history.csv and the time-history figure")
@@ -27,10 +34,26 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     """Simulate, print the summary (or its JSON) and write ``--out``'s files.
 
-    The exit code is 1 if the seat broke, else 0.
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``problem`` (the file of one seat and one pulse),
+        ``json``, ``out`` (a folder, or None to write nothing) and ``format`` (the
+        figure's).
+
+    Returns
+    -------
+    int
+        The exit code: 1 if the seat broke, else 0.
+
+    Raises
+    ------
+    ProblemError
+        For a problem file that cannot be used, the message naming the file and the key;
+        :func:`seatopt.cli.main` prints it in one line with exit code 2.
     """
     if args.out:
-        # matplotlib takes half a second to import: only a run that draws pays for it.
+        # matplotlib is slow to import: only a run that draws pays for it.
         from .. import plots
     problem = load(args.problem)
     seat, pulse = build_seat(problem), build_pulse(problem)

@@ -21,7 +21,14 @@ __all__ = ["register", "run"]
 
 
 def register(subparsers: Any) -> None:
-    """Add the ``solve`` verb to the ``seatopt`` command's subparsers."""
+    """Add the ``solve`` verb, its arguments and its handler :func:`run`.
+
+    Parameters
+    ----------
+    subparsers : argparse._SubParsersAction
+        What ``ArgumentParser.add_subparsers`` returned for the ``seatopt`` command
+        (:func:`seatopt.cli.main`), to which the verb's parser is added.
+    """
     p = add_verb(subparsers, "solve")
     p.add_argument(
         "problem", help="sizing problem (TOML), e.g. problems/min-peak-transport-80.toml"
@@ -33,9 +40,24 @@ def register(subparsers: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     """Solve, print the answer (or its JSON) and write ``--out``'s files.
 
-    The exit code is 0 for a verified optimum, else 1.
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The parsed command line: ``problem`` (the sizing file), ``json``, ``out`` (a
+        folder, or None to write nothing) and ``format`` (the figures').
+
+    Returns
+    -------
+    int
+        The exit code: 0 for a verified optimum (status ``optimal``), else 1.
+
+    Raises
+    ------
+    ProblemError
+        For a sizing problem file that cannot be used, the message naming the file and the key;
+        :func:`seatopt.cli.main` prints it in one line with exit code 2.
     """
-    # CasADi and matplotlib take a second to import: `seatopt solve --help` and a usage
+    # CasADi and matplotlib are slow to import: `seatopt solve --help` and a usage
     # error do not wait for them, and only a run that draws pays for matplotlib.
     from ..sizing import solve
     from ..sizing.pipeline import terminal_progress

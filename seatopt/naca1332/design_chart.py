@@ -30,6 +30,9 @@ time on a fine grid is scored at once; the best is then simulated exactly and re
 bounded Brent search of the exact peak.  For the elastic–plastic seat (not linear) the
 exact simulator is run on a grid of ``starts`` start times plus the linear seat's worst
 start, and the best is refined by a bounded Brent search.
+
+The problem — occupant, pulses, frequencies, strength family — and its file format are
+:mod:`.design_config`'s, re-exported here.
 """
 
 from __future__ import annotations
@@ -38,33 +41,25 @@ import csv
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any
 
 import numpy as np
-from pydantic import (
-    Field,
-    ValidationError,
-    model_validator,
-)
 from scipy import signal
 from scipy.optimize import minimize_scalar
 
-from ..fileformat import (
-    Accel,
-    ForceOrG,
-    Frequency,
-    Mass,
-    ProblemError,
-    Strict,
-    Time,
-    describe_errors,
-    read_toml,
-)
 from ..files import save_figure
 from ..physics import pulses, seats
 from ..physics.simulate import simulate
-from ..physics.units import G0, UnitError, parse
 from . import formulas
+from .design_config import (
+    DesignChartError,
+    DesignConfig,
+    PowerFamily,
+    StrengthFamily,
+    TableFamily,
+    from_dict,
+    load,
+)
 
 __all__ = [
     "DesignChartError",
@@ -75,6 +70,7 @@ __all__ = [
     "TableFamily",
     "cycloidal_rise_ratio",
     "load",
+    "from_dict",
     "design_chart",
     "figure",
     "write_outputs",
@@ -89,10 +85,6 @@ LBF = 4.4482216152605
 """Newtons per pound-force."""
 
 _TWO_PI = 2.0 * math.pi
-
-
-class DesignChartError(ValueError):
-    """A design-chart file that cannot be used; the message names file, key and rule."""
 
 
 # --------------------------------------------------------------------------- Fig. 11b
@@ -132,244 +124,72 @@ def cycloidal_rise_ratio(tau_over_T: Any) -> float | np.ndarray:
     return float(out) if out.ndim == 0 else out
 
 
-# --------------------------------------------------------------------------- families
-
-
-@dataclass(frozen=True)
-class StrengthFamily:
-    """A strength–frequency relation F_d(f_n) of a seat type (N as a function of Hz)."""
-
-    def __call__(self, f_n: Any) -> np.ndarray:
-        raise NotImplementedError
-
-    def describe(self, mass: float, g: float) -> str:
-        """One line for tables and titles."""
-        raise NotImplementedError
-
-
-@dataclass(frozen=True)
-class PowerFamily(StrengthFamily):
-    """Power law F_d = F₀·(f_n/f₀)ⁿ through the point (f₀, F₀)."""
-
-    strength: float
-    frequency: float
-    exponent: float
-
-    def __call__(self, f_n: Any) -> np.ndarray:
-        return self.strength * (np.asarray(f_n, dtype=float) / self.frequency) ** self.exponent
-
-    def describe(self, mass: float, g: float) -> str:
-        a0 = self.strength / (mass * g)
-        return f"power law F_d = {a0:.4g} g·(f_n/{self.frequency:.4g} Hz)^{self.exponent:.4g}"
-
-
-@dataclass(frozen=True)
-class TableFamily(StrengthFamily):
-    """Static test results (f_n, F_d), linearly interpolated in f_n."""
-
-    frequencies: tuple[float, ...]
-    strengths: tuple[float, ...]
-
-    def __call__(self, f_n: Any) -> np.ndarray:
-        return np.interp(np.asarray(f_n, dtype=float), self.frequencies, self.strengths)
-
-    def describe(self, mass: float, g: float) -> str:
-        return f"table of {len(self.frequencies)} static tests, interpolated linearly"
-
-
-# --------------------------------------------------------------------------- config
-
-
-class Occupant(Strict):
-    """The occupant's mass (default 200 lb, the report's passenger)."""
-
-    mass: Mass = Field(default=90.718474, gt=0)
-
-
-class Primary(Strict):
-    """The base pulse (Fig. 10): rise τ, dwell, decay = rise; ``duration`` or ``dwell``."""
-
-    peak: Accel = Field(gt=0)
-    rise: Time = Field(gt=0)
-    duration: Time | None = Field(default=None, gt=0)
-    dwell: Time | None = Field(default=None, ge=0)
-    shape: Literal["cycloidal", "linear", "haversine"] = "cycloidal"
-
-    @model_validator(mode="after")
-    def _one_length(self) -> Primary:
-        if (self.duration is None) == (self.dwell is None):
-            raise ValueError("give exactly one of duration and dwell")
-        if self.duration is not None and self.duration < 2.0 * self.rise:
-            raise ValueError(
-                f"duration {self.duration:g} s is shorter than rise + decay (2 × {self.rise:g} s)"
-            )
-        return self
-
-    @property
-    def dwell_time(self) -> float:
-        """Dwell (s)."""
-        return self.dwell if self.dwell is not None else self.duration - 2.0 * self.rise
-
-
-class Secondary(Strict):
-    """The secondary half-sine pulse (Fig. 10)."""
-
-    peak: Accel = Field(gt=0)
-    duration: Time = Field(gt=0)
-
-
-class Frequencies(Strict):
-    """The seat natural frequencies of the chart: ``count`` values from ``min`` to ``max``."""
-
-    min: Frequency = Field(gt=0)
-    max: Frequency = Field(gt=0)
-    count: int = Field(default=15, ge=2, le=400)
-    curve_points: int = Field(default=281, ge=10, le=5000)
-
-    @model_validator(mode="after")
-    def _ordered(self) -> Frequencies:
-        if self.max <= self.min:
-            raise ValueError(f"max ({self.max:g} Hz) must exceed min ({self.min:g} Hz)")
-        return self
-
-
-class Family(Strict):
-    """The strength–frequency family: ``power`` (F_d = strength·(f/frequency)^exponent)
-    or ``table`` (``points`` = [[f_n, strength], ...], interpolated)."""
-
-    kind: Literal["power", "table"]
-    strength: ForceOrG | None = None
-    frequency: Frequency | None = Field(default=None, gt=0)
-    exponent: float | None = None
-    points: tuple[tuple[Frequency, ForceOrG], ...] = ()
-    note: str = ""
-
-    @model_validator(mode="after")
-    def _complete(self) -> Family:
-        if self.kind == "power":
-            missing = [
-                k for k in ("strength", "frequency", "exponent") if getattr(self, k) is None
-            ]
-            if missing:
-                raise ValueError(f"a power family needs {', '.join(missing)}")
-            if self.points:
-                raise ValueError("points belong to a table family, not a power family")
-        else:
-            if len(self.points) < 2:
-                raise ValueError("a table family needs at least 2 points [f_n, strength]")
-            f = [p[0] for p in self.points]
-            if any(b <= a for a, b in zip(f, f[1:], strict=False)):
-                raise ValueError("table points must have strictly increasing f_n")
-        return self
-
-
-class Exact(Strict):
-    """The exact time-domain comparison (simulations)."""
-
-    enabled: bool = True
-    starts: int = Field(default=9, ge=3, le=200)
-    refine: int = Field(default=8, ge=0, le=50)
-    grid_step: Time = Field(default=5e-4, gt=0)
-
-
-class DesignConfig(Strict):
-    """A validated design-chart problem."""
-
-    title: str = ""
-    g: Accel = Field(default=G0, gt=0)
-    occupant: Occupant = Occupant()
-    primary: Primary
-    secondary: Secondary
-    frequencies: Frequencies
-    family: Family
-    exact: Exact = Exact()
-    source: str = ""
-
-    @model_validator(mode="after")
-    def _family_covers(self) -> DesignConfig:
-        if self.family.kind == "table":
-            lo, hi = self.family.points[0][0], self.family.points[-1][0]
-            if self.frequencies.min < lo * (1 - 1e-9) or self.frequencies.max > hi * (1 + 1e-9):
-                raise ValueError(
-                    f"frequencies [{self.frequencies.min:g}, {self.frequencies.max:g}] Hz "
-                    f"must lie within the family table's range [{lo:g}, {hi:g}] Hz"
-                )
-        return self
-
-    def strength_family(self) -> StrengthFamily:
-        """The family with strengths in N."""
-        m, g = self.occupant.mass, self.g
-        fam = self.family
-        if fam.kind == "power":
-            return PowerFamily(_newtons(fam.strength, m, g), fam.frequency, fam.exponent)
-        return TableFamily(
-            tuple(p[0] for p in fam.points), tuple(_newtons(p[1], m, g) for p in fam.points)
-        )
-
-    def pulse(self) -> pulses.Composite:
-        """The design pulse, secondary centred on the base pulse's dwell."""
-        p, s = self.primary, self.secondary
-        base = pulses.Trapezoid(p.peak, p.rise, p.dwell_time, p.rise, p.shape)
-        start = max(0.0, 0.5 * base.duration - 0.5 * s.duration)
-        return pulses.composite(base, pulses.HalfSine(s.peak, s.duration, start))
-
-
-def _newtons(value: tuple[str, float], mass: float, g: float) -> float:
-    kind, number = value
-    return number * mass if kind == "acceleration" else number
-
-
-def load(path: str | Path) -> DesignConfig:
-    """Read and validate a design-chart TOML file.
-
-    Raises
-    ------
-    DesignChartError
-        Naming the file, the key and the rule broken.
-    """
-    path = Path(path)
-    try:
-        data = read_toml(path)
-    except ProblemError as exc:
-        raise DesignChartError(str(exc)) from None
-    return from_dict(data, source=str(path))
-
-
-def from_dict(data: dict, source: str = "<config>") -> DesignConfig:
-    """Validate a design-chart configuration given as a dict (as read from TOML)."""
-    data = dict(data, source=source)
-    g = G0
-    if "g" in data:
-        try:
-            g = parse(data["g"], "acceleration", "g")
-        except UnitError as exc:
-            raise DesignChartError(f"{source}: g: {str(exc).split(': ', 1)[-1]}") from None
-    try:
-        return DesignConfig.model_validate(data, context={"g": g})
-    except ValidationError as exc:
-        raise DesignChartError(
-            describe_errors(source, exc, "docs/naca1332.md, 'Design-chart files'")
-        ) from None
-
-
 # --------------------------------------------------------------------------- result
 
 
 @dataclass
 class DesignChart:
-    """Result of :func:`design_chart`; SI arrays (N, m/s², J, s), g in ``self.g``.
+    """Result of :func:`design_chart`: the report's method and its exact check, in SI.
 
-    Attributes
+    Arrays in N, m/s², J, s and Hz; divide by ``g`` for the report's g's.  The report's
+    method is evaluated twice: on a fine grid ``f_curve`` (the curves of Figs. 15a–15b)
+    and on the grid ``f_n`` of the exact comparison.  The exact columns are NaN where the
+    exact run is disabled.
+
+    Parameters
     ----------
-    f_curve : Hz, fine grid of the report's method.  ratio_primary, ratio_secondary :
-    Fig. 11b and Fig. 6a ratios there.  A_primary, A_secondary, A_total : m/s²
-    (report's superposition).  strength_curve : N.  energy_curve : J (Eq. 8b).
-    f_n : Hz, the grid of the exact comparison, with the report's values at those
-    frequencies (``A_report``, ``strength``, ``energy_report``) and the exact ones:
-    ``A_exact`` (peak of a linear seat, secondary at its worst start ``start_elastic``),
-    ``energy_8b_exact`` (Eq. 8b with ``A_exact``), ``energy_exact`` (post-elastic energy
-    of the elastic–plastic seat at its worst start ``start_plastic``) and
-    ``stroke_exact`` (its largest distortion, m).  NaN where the exact run is disabled.
+    config : DesignConfig
+        The problem.
+    g : float
+        The problem's g (m/s²).
+    mass : float
+        Occupant mass m (kg).
+    f_a : float
+        Frequency of the secondary half-sine, f_a = 1/(2 t_s) (Hz).
+    f_curve : ndarray
+        Natural frequencies of the report's curves (Hz).
+    ratio_primary : ndarray
+        Fig. 11b ratio A_s/A_a of the primary pulse at ``f_curve`` (step 1).
+    ratio_secondary : ndarray
+        Fig. 6a ratio of the secondary half-sine at ``f_curve`` (step 2).
+    A_primary : ndarray
+        Peak seat deceleration due to the primary pulse (m/s²).
+    A_secondary : ndarray
+        Peak seat deceleration due to the secondary pulse (m/s²).
+    A_total : ndarray
+        Their sum, the report's design value of A_s (m/s², step 3).
+    strength_curve : ndarray
+        The family's design strength F_d at ``f_curve`` (N).
+    energy_curve : ndarray
+        Eq. 8b energy beyond the elastic limit with ``A_total`` (J, step 4).
+    f_n : ndarray
+        Natural frequencies of the exact comparison (Hz).
+    A_report : ndarray
+        The report's A_s (superposition) at ``f_n`` (m/s²).
+    strength : ndarray
+        F_d at ``f_n`` (N).
+    energy_report : ndarray
+        Eq. 8b energy with ``A_report`` (J).
+    A_exact : ndarray
+        Simulated peak deceleration of the linear seat, k = (2π f_n)² m, with the
+        secondary at its worst start time (m/s²).
+    start_elastic : ndarray
+        That worst start time of the secondary (s).
+    energy_8b_exact : ndarray
+        Eq. 8b energy with ``A_exact`` in place of the superposition (J).
+    energy_exact : ndarray
+        Simulated energy absorbed beyond the elastic limit (Fig. 14) by the
+        elastic–plastic seat of strength F_d, secondary at its worst start (J).
+    start_plastic : ndarray
+        That seat's worst start time of the secondary (s).
+    stroke_exact : ndarray
+        That seat's largest distortion (m).
+    simulations : int
+        Number of exact simulations run.
+    family_text : str
+        The strength family in one line (:meth:`StrengthFamily.describe`).
+    notes : list of str
+        Simulations that failed and were skipped.
     """
 
     config: DesignConfig
@@ -399,7 +219,15 @@ class DesignChart:
     notes: list[str] = field(default_factory=list)
 
     def rows(self) -> list[dict[str, float]]:
-        """One row per exact-grid frequency, in the report's units (g, lb, ft-lb, ft)."""
+        """One row per exact-grid frequency, in the report's units (g, lb, ft-lb, ft).
+
+        Returns
+        -------
+        list of dict
+            Per ``f_n``: frequency (Hz), strength (g and lbf), the report's and the
+            simulated A_s (g), the worst start times (s), the three energies (ft-lb) and
+            the simulated stroke (ft); the columns of ``design-chart.csv``.
+        """
         g = self.g
         out = []
         for i, f in enumerate(self.f_n):
@@ -421,7 +249,15 @@ class DesignChart:
         return out
 
     def curve_rows(self) -> list[dict[str, float]]:
-        """The report's method on the fine grid (g, lb, ft-lb)."""
+        """The report's method on the fine grid (g, lb, ft-lb).
+
+        Returns
+        -------
+        list of dict
+            Per ``f_curve``: frequency (Hz), the Fig. 11b and 6a ratios, the primary,
+            secondary and total A_s (g), strength (g and lbf) and Eq. 8b energy (ft-lb);
+            the columns of ``design-chart-curves.csv``.
+        """
         g = self.g
         return [
             {
@@ -439,7 +275,14 @@ class DesignChart:
         ]
 
     def table(self) -> str:
-        """A printed table of the comparison."""
+        """A printed table of the comparison.
+
+        Returns
+        -------
+        str
+            A header of two lines (names, units) and one line per row of :meth:`rows`,
+            with the ratio of simulated to superposed A_s.
+        """
         head = (
             f"{'f_n':>6} {'F_d':>6} {'F_d':>7} {'A_s rep':>8} {'A_s sim':>8} {'sim/rep':>7} "
             f"{'E rep':>8} {'E 8b(sim)':>9} {'E sim':>8} {'stroke':>7}\n"
@@ -558,7 +401,13 @@ def _exact(config: DesignConfig, res: DesignChart) -> None:
 def _linear_response(pulse: pulses.Pulse, f: float, t: np.ndarray) -> np.ndarray:
     """Occupant deceleration of a two-sided linear seat (exact for piecewise-linear input)."""
     w2 = (_TWO_PI * f) ** 2
-    system = signal.StateSpace([[0.0, 1.0], [-w2, 0.0]], [[0.0], [1.0]], [[w2, 0.0]], [[0.0]])
+    # (A, B, C, D) of the seat: lsim builds the same continuous state-space system from it
+    system = (
+        np.array([[0.0, 1.0], [-w2, 0.0]]),
+        np.array([[0.0], [1.0]]),
+        np.array([[w2, 0.0]]),
+        np.array([[0.0]]),
+    )
     _, y, _ = signal.lsim(system, pulse(t), t)
     return np.asarray(y)
 
@@ -676,6 +525,16 @@ def figure(res: DesignChart):
     Right: strength family (upper) and seat-destruction energy (ft-lb, lower): Eq. 8b with
     the superposed peak, Eq. 8b with the simulated peak, and the energy the elastic–plastic
     seat actually absorbs beyond its elastic limit.
+
+    Parameters
+    ----------
+    res : DesignChart
+        The chart to draw (its exact points when it has them).
+
+    Returns
+    -------
+    Figure
+        The matplotlib figure, drawn headless (Agg); the caller saves and closes it.
     """
     import matplotlib
 
@@ -789,7 +648,23 @@ def _write_csv(path: Path, rows: list[dict[str, float]]) -> None:
 
 
 def write_outputs(res: DesignChart, out: Path, stem: str = "design-chart") -> list[Path]:
-    """Write ``stem``.png, ``stem``.csv (exact grid) and ``stem``-curves.csv into ``out``."""
+    """Write ``stem``.png, ``stem``.csv (exact grid) and ``stem``-curves.csv into ``out``.
+
+    Parameters
+    ----------
+    res : DesignChart
+        The chart to write.
+    out : Path
+        Output folder (created).
+    stem : str
+        Name the three files start with.
+
+    Returns
+    -------
+    list of Path
+        The figure, the exact-grid CSV (:meth:`DesignChart.rows`) and the curves' CSV
+        (:meth:`DesignChart.curve_rows`).
+    """
     out.mkdir(parents=True, exist_ok=True)
     paths = [out / f"{stem}.png", out / f"{stem}.csv", out / f"{stem}-curves.csv"]
     fig = figure(res)

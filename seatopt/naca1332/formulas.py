@@ -41,6 +41,7 @@ from ..physics.seats import Elastic
 from ..physics.simulate import simulate
 from ..physics.statics import elastic_limit, force_deflection, post_elastic_energy
 from ..physics.units import G0
+from . import checks
 
 __all__ = [
     "natural_frequency",
@@ -66,32 +67,6 @@ SRS_KINDS = ("maximax", "primary", "residual")
 _TWO_PI = 2.0 * math.pi
 
 
-# --------------------------------------------------------------------------- checks
-
-
-def _positive(value: Any, name: str, what: str) -> np.ndarray:
-    arr = np.asarray(value, dtype=float)
-    if arr.size == 0 or not np.all(np.isfinite(arr)) or not np.all(arr > 0):
-        raise ValueError(f"{what}: {name} must be positive and finite, got {value!r}")
-    return arr
-
-
-def _damping(zeta: float, what: str) -> float:
-    if not (isinstance(zeta, int | float) and math.isfinite(zeta) and 0.0 <= zeta < 1.0):
-        raise ValueError(
-            f"{what}: damping ratio must satisfy 0 <= damping < 1 (underdamped), got {zeta!r}"
-        )
-    return float(zeta)
-
-
-def _out(result: np.ndarray, shape: tuple[int, ...] | None = None) -> float | np.ndarray:
-    """A float for a 0-d result, else the array (reshaped to ``shape`` if given)."""
-    result = np.asarray(result, dtype=float)
-    if shape is not None:
-        result = result.reshape(shape)
-    return float(result) if result.ndim == 0 else result
-
-
 # --------------------------------------------------------------------------- Eqs. 4-5
 
 
@@ -111,9 +86,9 @@ def natural_frequency(stiffness: Any, mass: Any) -> float | np.ndarray:
         f_n = (1/2π)·√(k/m) (Hz).  The report writes Eq. 4 as (1/2π)√(k/(m/32)) with m in
         pounds, m/32 being the mass in slugs.
     """
-    k = _positive(stiffness, "stiffness", "natural frequency (Eq. 4)")
-    m = _positive(mass, "mass", "natural frequency (Eq. 4)")
-    return _out(np.sqrt(k / m) / _TWO_PI)
+    k = checks.positive(stiffness, "stiffness", "natural frequency (Eq. 4)")
+    m = checks.positive(mass, "mass", "natural frequency (Eq. 4)")
+    return checks.float_or_array(np.sqrt(k / m) / _TWO_PI)
 
 
 def natural_frequency_from_strength(
@@ -136,9 +111,9 @@ def natural_frequency_from_strength(
     float or ndarray
         f_n = (1/2π)·√(g·A_s,d/x_d) (Hz), the report's (1/2π)√(32 A_s,d/x_d) (Fig. 7).
     """
-    a = _positive(strength_g, "strength", "natural frequency (Eq. 5)")
-    x = _positive(design_distortion, "design distortion", "natural frequency (Eq. 5)")
-    return _out(np.sqrt(g * a / x) / _TWO_PI)
+    a = checks.positive(strength_g, "strength", "natural frequency (Eq. 5)")
+    x = checks.positive(design_distortion, "design distortion", "natural frequency (Eq. 5)")
+    return checks.float_or_array(np.sqrt(g * a / x) / _TWO_PI)
 
 
 def design_distortion(strength_g: Any, f_n: Any, g: float = G0) -> float | np.ndarray:
@@ -158,9 +133,9 @@ def design_distortion(strength_g: Any, f_n: Any, g: float = G0) -> float | np.nd
     float or ndarray
         x_d = g·A_s,d/(2π f_n)².
     """
-    a = _positive(strength_g, "strength", "design distortion (Eq. 5)")
-    f = _positive(f_n, "natural frequency", "design distortion (Eq. 5)")
-    return _out(g * a / (_TWO_PI * f) ** 2)
+    a = checks.positive(strength_g, "strength", "design distortion (Eq. 5)")
+    f = checks.positive(f_n, "natural frequency", "design distortion (Eq. 5)")
+    return checks.float_or_array(g * a / (_TWO_PI * f) ** 2)
 
 
 # --------------------------------------------------------------------------- Eqs. 6a-6b
@@ -181,9 +156,9 @@ def half_sine_delta_v(amplitude: Any, duration: Any) -> float | np.ndarray:
     float or ndarray
         ΔV = (2/π)·A_a·t (m/s).
     """
-    a = _positive(amplitude, "amplitude", "half-sine velocity change (Eq. 6a)")
-    t = _positive(duration, "duration", "half-sine velocity change (Eq. 6a)")
-    return _out(2.0 / math.pi * a * t)
+    a = checks.positive(amplitude, "amplitude", "half-sine velocity change (Eq. 6a)")
+    t = checks.positive(duration, "duration", "half-sine velocity change (Eq. 6a)")
+    return checks.float_or_array(2.0 / math.pi * a * t)
 
 
 def half_sine_frequency(duration: Any) -> float | np.ndarray:
@@ -199,8 +174,8 @@ def half_sine_frequency(duration: Any) -> float | np.ndarray:
     float or ndarray
         f_a (Hz).
     """
-    t = _positive(duration, "duration", "half-sine frequency")
-    return _out(0.5 / t)
+    t = checks.positive(duration, "duration", "half-sine frequency")
+    return checks.float_or_array(0.5 / t)
 
 
 def half_sine_delta_v_from_frequency(amplitude: Any, f_a: Any) -> float | np.ndarray:
@@ -218,9 +193,9 @@ def half_sine_delta_v_from_frequency(amplitude: Any, f_a: Any) -> float | np.nda
     float or ndarray
         ΔV = A_a/(π f_a) (m/s).
     """
-    a = _positive(amplitude, "amplitude", "half-sine velocity change (Eq. 6b)")
-    f = _positive(f_a, "pulse frequency", "half-sine velocity change (Eq. 6b)")
-    return _out(a / (math.pi * f))
+    a = checks.positive(amplitude, "amplitude", "half-sine velocity change (Eq. 6b)")
+    f = checks.positive(f_a, "pulse frequency", "half-sine velocity change (Eq. 6b)")
+    return checks.float_or_array(a / (math.pi * f))
 
 
 # --------------------------------------------------------------------------- Eqs. 8a-8b
@@ -244,11 +219,11 @@ def destruction_energy_8a(stiffness: Any, x_max: Any, x_d: Any) -> float | np.nd
         E = ½·k·(x_max² − x_d²) (J), with Eq. 7's E_max = ½ k x_max²; zero when
         x_max ≤ x_d (the seat stays elastic).
     """
-    k = _positive(stiffness, "stiffness", "destruction energy (Eq. 8a)")
+    k = checks.positive(stiffness, "stiffness", "destruction energy (Eq. 8a)")
     xm = np.asarray(x_max, dtype=float)
-    xd = _positive(x_d, "design distortion", "destruction energy (Eq. 8a)")
+    xd = checks.positive(x_d, "design distortion", "destruction energy (Eq. 8a)")
     e = 0.5 * k * (xm * xm - xd * xd)
-    return _out(np.where(xm > xd, e, 0.0))
+    return checks.float_or_array(np.where(xm > xd, e, 0.0))
 
 
 def destruction_energy(
@@ -285,14 +260,14 @@ def destruction_energy(
         E (J); zero when A_s ≤ A_s,d.
     """
     what = "destruction energy (Eq. 8b)"
-    fd = _positive(strength, "strength", what)
-    f = _positive(f_n, "natural frequency", what)
-    m = _positive(mass, "mass", what)
+    fd = checks.positive(strength, "strength", what)
+    f = checks.positive(f_n, "natural frequency", what)
+    m = checks.positive(mass, "mass", what)
     a_s = np.asarray(A_s, dtype=float)
-    a_sd = _positive(A_sd, "design strength A_sd", what)
+    a_sd = checks.positive(A_sd, "design strength A_sd", what)
     ratio = a_s / a_sd
     e = 0.5 * fd * fd / (m * (_TWO_PI * f) ** 2) * (ratio * ratio - 1.0)
-    return _out(np.where(a_s > a_sd, e, 0.0))
+    return checks.float_or_array(np.where(a_s > a_sd, e, 0.0))
 
 
 # --------------------------------------------------------------------------- Fig. 6a
@@ -339,7 +314,7 @@ def half_sine_response_ratio(ratio: Any) -> float | np.ndarray:
         the airplane deceleration as long as the frequency ratio is less than 0.52", "nearly
         1.8 times").
     """
-    r = _positive(ratio, "frequency ratio", "half-sine response ratio")
+    r = checks.positive(ratio, "frequency ratio", "half-sine response ratio")
     residual = math.pi * r * np.abs(np.sinc(0.5 * (r - 1.0))) / (r + 1.0)
     n_max = np.floor(0.5 * (1.0 + r))
     best = np.zeros_like(r)
@@ -351,7 +326,7 @@ def half_sine_response_ratio(ratio: Any) -> float | np.ndarray:
             other = r / (r - 1.0) * np.sin(_TWO_PI * n / (1.0 + r))
         value = np.where(n == 1.0, one, other)
         best = np.maximum(best, np.where((r > 1.0) & (n <= n_max), value, 0.0))
-    return _out(np.maximum(best, residual))
+    return checks.float_or_array(np.maximum(best, residual))
 
 
 # --------------------------------------------------------------------------- SRS
@@ -370,7 +345,7 @@ def _sample_pulse(pulse: Pulse, f_max: float, dt: float | None) -> tuple[np.ndar
         gaps = np.diff(corners)
         gaps = gaps[gaps > 1e-12 * max(span, 1.0)]
         dt = min(span / 2000.0, 1.0 / (20.0 * f_max), float(np.min(gaps, initial=span)) / 50.0)
-    dt = float(_positive(dt, "dt", "shock response spectrum"))
+    dt = float(checks.positive(dt, "dt", "shock response spectrum"))
     n = max(int(math.ceil(span / dt - 1e-9)), 1) + 1
     t = t0 + dt * np.arange(n)
     return np.asarray(pulse(t), dtype=float), dt
@@ -404,7 +379,7 @@ def _samples(signal: Any, f_max: float, dt: float | None) -> tuple[np.ndarray, f
         raise ValueError(f"{what}: at least 2 samples are needed, got {a.size}")
     if not np.all(np.isfinite(a)):
         raise ValueError(f"{what}: the samples must be finite numbers (NaN or inf found)")
-    return a, float(_positive(dt, "dt", what))
+    return a, float(checks.positive(dt, "dt", what))
 
 
 class _Oscillators:
@@ -731,10 +706,24 @@ def srs(
     D. O. Smallwood, "An improved recursive formula for calculating shock response
     spectra", Shock and Vibration Bulletin 51 (1981); ISO 18431-4:2007, Mechanical
     vibration and shock — Signal processing — Part 4: Shock-response spectrum analysis.
+
+    Examples
+    --------
+    A 10 g half-sine of 0.05 s (f_a = 10 Hz): the spectrum over its peak is the ratio of
+    Fig. 6a, here at f_n/f_a = 0.5, 1 and 2, beside the closed form.
+
+    >>> from seatopt.physics import pulses
+    >>> from seatopt.naca1332.formulas import half_sine_response_ratio, srs
+    >>> pulse = pulses.half_sine(98.0665, 0.05)
+    >>> spectrum = srs(pulse, [5.0, 10.0, 20.0])  # m/s², peak seat deceleration
+    >>> [round(float(a / pulse.peak), 3) for a in spectrum]
+    [0.943, 1.571, 1.732]
+    >>> [round(float(half_sine_response_ratio(r)), 3) for r in (0.5, 1.0, 2.0)]
+    [0.943, 1.571, 1.732]
     """
     what = "shock response spectrum"
-    freq = _positive(frequencies, "frequencies", what)
-    zeta = _damping(damping, what)
+    freq = checks.positive(frequencies, "frequencies", what)
+    zeta = checks.damping(damping, what)
     if kind not in SRS_KINDS:
         raise ValueError(f"{what}: kind must be one of {SRS_KINDS}, got {kind!r}")
     if not (isinstance(ppc, int | float) and ppc >= 4):
@@ -749,7 +738,7 @@ def srs(
         p_sel, r_sel = _spectrum(a, h, int(up), flat[sel], zeta)
         primary[sel], residual[sel] = p_sel, r_sel
     out = {"maximax": np.maximum(primary, residual), "primary": primary, "residual": residual}
-    return _out(out[kind], freq.shape)
+    return checks.float_or_array(out[kind], freq.shape)
 
 
 def _spectrum(
@@ -810,10 +799,11 @@ def response_ratio(
         A_s,max/A_a,max, shaped like ``f_n``.
     """
     what = "response ratio"
-    freq = _positive(f_n, "natural frequency", what)
-    zeta = _damping(damping, what)
+    freq = checks.positive(f_n, "natural frequency", what)
+    zeta = checks.damping(damping, what)
     if method == "srs":
-        return _out(np.asarray(srs(pulse, freq, zeta, dt=dt)) / pulse.peak, freq.shape)
+        ratio = np.asarray(srs(pulse, freq, zeta, dt=dt)) / pulse.peak
+        return checks.float_or_array(ratio, freq.shape)
     if method != "simulate":
         raise ValueError(f"{what}: method must be 'srs' or 'simulate', got {method!r}")
 
@@ -824,4 +814,4 @@ def response_ratio(
         ).peak
         for f in freq.reshape(-1)
     ]
-    return _out(np.asarray(out) / pulse.peak, freq.shape)
+    return checks.float_or_array(np.asarray(out) / pulse.peak, freq.shape)

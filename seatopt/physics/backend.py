@@ -32,37 +32,129 @@ _CASADI_TYPES = (ca.SX, ca.MX, ca.DM)
 
 
 def is_symbolic(*values: Any) -> bool:
-    """True if any value is a CasADi SX, MX or DM object."""
+    """Whether any of the values is a CasADi object.
+
+    Parameters
+    ----------
+    *values : Any
+        Numbers, arrays or CasADi expressions.
+
+    Returns
+    -------
+    bool
+        True if any value is a CasADi ``SX``, ``MX`` or ``DM`` (the optimiser's symbols and
+        matrices), which the back-ends evaluate with CasADi's functions instead of numpy's.
+    """
     return any(isinstance(v, _CASADI_TYPES) for v in values)
 
 
 class Exact:
-    """Exact primitives on numpy arrays, floats or CasADi expressions."""
+    """Exact primitives on numpy arrays, floats or CasADi expressions.
+
+    Each primitive takes numpy arrays, Python floats or CasADi expressions and returns the
+    same kind (CasADi's function where any argument is symbolic, numpy's otherwise).
+    """
 
     def sin(self, z):
+        """Sine of ``z``.
+
+        Parameters
+        ----------
+        z : float, array or CasADi expression
+            Angle, rad.
+
+        Returns
+        -------
+        float, array or CasADi expression
+            sin z.
+        """
         return ca.sin(z) if is_symbolic(z) else np.sin(z)
 
     def cos(self, z):
+        """Cosine of ``z``.
+
+        Parameters
+        ----------
+        z : float, array or CasADi expression
+            Angle, rad.
+
+        Returns
+        -------
+        float, array or CasADi expression
+            cos z.
+        """
         return ca.cos(z) if is_symbolic(z) else np.cos(z)
 
     def where(self, cond, a, b):
-        """Select ``a`` where ``cond`` holds, else ``b`` (``if_else`` for CasADi)."""
+        """Select ``a`` where ``cond`` holds, else ``b`` (``if_else`` for CasADi).
+
+        Parameters
+        ----------
+        cond : bool, array of bool or CasADi expression
+            The condition, elementwise.
+        a, b : float, array or CasADi expression
+            The values where ``cond`` holds and where it does not.
+
+        Returns
+        -------
+        float, array or CasADi expression
+            ``a`` where ``cond``, else ``b``.
+        """
         if is_symbolic(cond, a, b):
             return ca.if_else(cond, a, b)
         return np.where(cond, a, b)
 
     def inside(self, t, lo, hi):
-        """The condition lo <= t <= hi."""
+        """The condition lo <= t <= hi (a pulse's support, ends included).
+
+        Parameters
+        ----------
+        t : float, array or CasADi expression
+            Time, s.
+        lo, hi : float or CasADi expression
+            The interval's ends, s.
+
+        Returns
+        -------
+        bool, array of bool or CasADi expression
+            Whether ``t`` lies in [lo, hi].
+        """
         if is_symbolic(t, lo, hi):
             return ca.logic_and(t >= lo, t <= hi)
         return (np.asarray(t) >= lo) & (np.asarray(t) <= hi)
 
     def ramp(self, z, width=None):  # noqa: ARG002 - width is used by Smooth only
-        """max(z, 0)."""
+        """max(z, 0), exactly.
+
+        Parameters
+        ----------
+        z : float, array or CasADi expression
+            The switching function (a distortion, m, or a force, N).
+        width : float, optional
+            Smoothing width, ignored here (the exact kink); :class:`Smooth` uses it.
+
+        Returns
+        -------
+        float, array or CasADi expression
+            max(z, 0).
+        """
         return ca.fmax(z, 0) if is_symbolic(z) else np.maximum(z, 0.0)
 
     def step(self, z, width=None):  # noqa: ARG002
-        """1 where z > 0, else 0."""
+        """The Heaviside step [z > 0], exactly.
+
+        Parameters
+        ----------
+        z : float, array or CasADi expression
+            The switching function (a distortion, m, or a force, N).
+        width : float, optional
+            Smoothing width, ignored here (the exact jump); :class:`Smooth` uses it.
+
+        Returns
+        -------
+        float, array or CasADi expression
+            1 where z > 0, else 0.
+        """
         if is_symbolic(z):
             return ca.if_else(z > 0, 1, 0)
         return np.where(np.asarray(z) > 0, 1.0, 0.0)
@@ -87,6 +179,21 @@ class Smooth(Exact):
     """
 
     def ramp(self, z, width=None):
+        """Softplus w·log(1 + exp(z/w)), the smooth max(z, 0), cut at :data:`RAMP_TAIL`.
+
+        Parameters
+        ----------
+        z : float, array or CasADi expression
+            The switching function (a distortion, m, or a force, N).
+        width : float
+            Smoothing width w, in the units of ``z``; required.
+
+        Returns
+        -------
+        float, array or CasADi expression
+            max(z, 0) plus the softplus tail w·log(1 + e^(−|z|/w)) (at most w·ln 2, at
+            z = 0), taken as 0 beyond :data:`RAMP_TAIL` widths.
+        """
         if width is None:
             raise ValueError("Smooth.ramp needs a smoothing width")
         if is_symbolic(z):
@@ -99,6 +206,20 @@ class Smooth(Exact):
         return np.maximum(z, 0.0) + tail
 
     def step(self, z, width=None):
+        """Logistic 1/(1 + exp(−z/w)), the smooth step [z > 0] and the ramp's derivative.
+
+        Parameters
+        ----------
+        z : float, array or CasADi expression
+            The switching function (a distortion, m, or a force, N).
+        width : float
+            Smoothing width w, in the units of ``z``; required.
+
+        Returns
+        -------
+        float, array or CasADi expression
+            The blend from 0 to 1, ½ at z = 0.
+        """
         if width is None:
             raise ValueError("Smooth.step needs a smoothing width")
         if is_symbolic(z):
@@ -113,21 +234,101 @@ class Scalar:
     """
 
     def sin(self, z):
+        """Sine of ``z``.
+
+        Parameters
+        ----------
+        z : float
+            Angle, rad.
+
+        Returns
+        -------
+        float
+            sin z.
+        """
         return math.sin(z)
 
     def cos(self, z):
+        """Cosine of ``z``.
+
+        Parameters
+        ----------
+        z : float
+            Angle, rad.
+
+        Returns
+        -------
+        float
+            cos z.
+        """
         return math.cos(z)
 
     def where(self, cond, a, b):
+        """Select ``a`` if ``cond`` holds, else ``b``.
+
+        Parameters
+        ----------
+        cond : bool
+            The condition.
+        a, b : float
+            The values if ``cond`` holds and if it does not.
+
+        Returns
+        -------
+        float
+            ``a`` if ``cond``, else ``b``.
+        """
         return a if cond else b
 
     def inside(self, t, lo, hi):
+        """The condition lo <= t <= hi (a pulse's support, ends included).
+
+        Parameters
+        ----------
+        t : float
+            Time, s.
+        lo, hi : float
+            The interval's ends, s.
+
+        Returns
+        -------
+        bool
+            Whether ``t`` lies in [lo, hi].
+        """
         return lo <= t <= hi
 
     def ramp(self, z, width=None):  # noqa: ARG002
+        """max(z, 0), exactly.
+
+        Parameters
+        ----------
+        z : float
+            The switching function (a distortion, m, or a force, N).
+        width : float, optional
+            Smoothing width, ignored (the exact kink).
+
+        Returns
+        -------
+        float
+            ``z`` if z > 0, else 0.
+        """
         return z if z > 0.0 else 0.0
 
     def step(self, z, width=None):  # noqa: ARG002
+        """The Heaviside step [z > 0], exactly.
+
+        Parameters
+        ----------
+        z : float
+            The switching function (a distortion, m, or a force, N).
+        width : float, optional
+            Smoothing width, ignored (the exact jump).
+
+        Returns
+        -------
+        float
+            1 if z > 0, else 0.
+        """
         return 1.0 if z > 0.0 else 0.0
 
 
@@ -141,8 +342,12 @@ class Frozen(Scalar):
         absent, or shorter than the call sequence, the branch is taken from the value of
         ``z`` (a probe evaluation, used to find the signature of a new mode).
 
-    After an evaluation, :attr:`switches` holds the switching function ``z`` of every call
-    and :attr:`signs` the branch taken.
+    Attributes
+    ----------
+    signs : list of bool
+        After an evaluation, the branch taken by every call.
+    switches : list of float
+        After an evaluation, the switching function ``z`` of every call.
     """
 
     def __init__(self, signs: list[bool] | None = None):
@@ -150,6 +355,8 @@ class Frozen(Scalar):
         self.switches: list[float] = []
 
     def reset(self) -> None:
+        """Forget the switching functions recorded, for a new evaluation (the branches
+        ``signs`` are kept)."""
         self.switches = []
 
     def _branch(self, z: float) -> bool:
@@ -160,9 +367,37 @@ class Frozen(Scalar):
         return self.signs[i]
 
     def ramp(self, z, width=None):  # noqa: ARG002
+        """max(z, 0) on the frozen branch of this call, recording ``z``.
+
+        Parameters
+        ----------
+        z : float
+            The switching function (a distortion, m, or a force, N).
+        width : float, optional
+            Smoothing width, ignored (the exact kink).
+
+        Returns
+        -------
+        float
+            ``z`` on the branch z > 0, else 0, whatever the sign of ``z`` itself.
+        """
         return z if self._branch(z) else 0.0
 
     def step(self, z, width=None):  # noqa: ARG002
+        """The step [z > 0] on the frozen branch of this call, recording ``z``.
+
+        Parameters
+        ----------
+        z : float
+            The switching function (a distortion, m, or a force, N).
+        width : float, optional
+            Smoothing width, ignored (the exact jump).
+
+        Returns
+        -------
+        float
+            1 on the branch z > 0, else 0, whatever the sign of ``z`` itself.
+        """
         return 1.0 if self._branch(z) else 0.0
 
 

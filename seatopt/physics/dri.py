@@ -87,6 +87,25 @@ def _filters(h: float) -> list[tuple[np.ndarray, np.ndarray]]:
 
 
 def dri(t: np.ndarray, accel: np.ndarray, g: float = G0, dt: float = 5e-5) -> float:
-    """DRI = ω²·max δ / g of an acceleration history (see :func:`spine_response`)."""
+    """Dynamic Response Index DRI = ω²·max δ / g of an acceleration history.
+
+    Parameters
+    ----------
+    t : array
+        Times (s), non-decreasing, as for :func:`spine_response`.
+    accel : array
+        Seat-pan acceleration at ``t`` (m/s², positive compressing the spine), joined by
+        straight lines.
+    g : float
+        m/s² per g that the peak static load factor is expressed in (default 9.80665).
+    dt : float
+        Uniform step of the spine model's resampled input (s), see :func:`spine_response`.
+
+    Returns
+    -------
+    float
+        The DRI: the largest spinal compression δ as a static load factor, in g (18 is about
+        a 5 % risk of spinal injury).
+    """
     _, delta, _ = spine_response(t, accel, dt)
     return float(OMEGA**2 * np.max(delta) / g)

@@ -75,7 +75,21 @@ class StrengthFamily:
         return float(self._spline(float(natural_frequency)))
 
     def check_bounds(self, lo: float, hi: float, name: str) -> None:
-        """Refuse a natural-frequency range that leaves the tested one."""
+        """Refuse a natural-frequency range that leaves the tested one.
+
+        Parameters
+        ----------
+        lo, hi : float
+            The natural-frequency range the optimiser may search (Hz).
+        name : str
+            The bound's name, for the error message.
+
+        Raises
+        ------
+        ValueError
+            If [lo, hi] reaches outside :attr:`span` (by more than a relative 1e-12): the
+            family is not extrapolated.
+        """
         a, b = self.span
         if lo < a * (1 - 1e-12) or hi > b * (1 + 1e-12):
             raise ValueError(

@@ -25,8 +25,21 @@ MAX_PEAK_G = 1000.0
 
 
 def check_mass(mass: float, where: str) -> None:
-    """Refuse an occupant mass outside :data:`MASS_RANGE_KG` (``where``, if given, names
-    the key)."""
+    """Refuse an occupant mass outside :data:`MASS_RANGE_KG`.
+
+    Parameters
+    ----------
+    mass : float
+        The occupant mass (kg).
+    where : str
+        The key or parameter that gave the mass, prefixed to the error message; an empty
+        string gives no prefix.
+
+    Raises
+    ------
+    ValueError
+        If ``mass`` lies outside :data:`MASS_RANGE_KG`; the message also gives it in lb.
+    """
     lo, hi = MASS_RANGE_KG
     if not lo <= mass <= hi:
         prefix = f"{where}: " if where else ""
@@ -37,11 +50,29 @@ def check_mass(mass: float, where: str) -> None:
 
 
 def check_pulse(pulse, where: str, crash: bool = True) -> None:
-    """Refuse a pulse whose peak exceeds :data:`MAX_PEAK_G` or is not a number; with
-    ``crash`` (a crash pulse of a problem file or a record) also one whose velocity change
-    exceeds :data:`MAX_DELTA_V` or is not positive (decelerations are positive in seatopt:
-    a record mostly below zero has its sign flipped).  A bare simulation may be driven by
-    a long step (the report's Fig. 28) or by a zero pulse at an impact speed ``v0``."""
+    """Refuse a pulse whose peak or velocity change is implausible.
+
+    Parameters
+    ----------
+    pulse : Pulse
+        The floor deceleration (a :class:`seatopt.physics.pulses.Pulse`); its ``peak``
+        (m/s²) and ``delta_v`` (m/s) are checked.
+    where : str
+        The key or file that gave the pulse, prefixed to the error message.
+    crash : bool
+        True for a crash pulse (of a problem file or a record): its velocity change must
+        also be positive and at most :data:`MAX_DELTA_V`.  False for a bare simulation,
+        which may be driven by a long step (the report's Fig. 28) or by a zero pulse at an
+        impact speed ``v0``.
+
+    Raises
+    ------
+    ValueError
+        If the peak or velocity change is not a finite number, the peak exceeds
+        :data:`MAX_PEAK_G`, or (with ``crash``) the velocity change exceeds
+        :data:`MAX_DELTA_V` or is not positive (decelerations are positive in seatopt: a
+        record mostly below zero has its sign flipped).
+    """
     peak, dv = pulse.peak, pulse.delta_v
     if not (math.isfinite(peak) and math.isfinite(dv)):
         raise ValueError(f"{where}: the pulse's peak or velocity change is not a number")

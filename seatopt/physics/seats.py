@@ -31,11 +31,12 @@ from __future__ import annotations
 import math
 from dataclasses import InitVar, dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import Any, ClassVar
 
 import casadi as ca
 import numpy as np
 
+from ._backbone import Term, _Backbone
 from .backend import EXACT, is_symbolic
 from .statics import elastic_limit, force_deflection, post_elastic_energy
 from .units import parse, read_csv
@@ -49,8 +50,6 @@ __all__ = [
     "from_static_test",
     "stiffness_from_frequency",
 ]
-
-Term = tuple[str, Any, Any, str]  # (kind, coefficient, offset u_i, name of the kink)
 
 _COMMON = {"slack": "length", "damping_ratio": "dimensionless", "smoothing": "length"}
 
@@ -83,7 +82,25 @@ def _parse_fields(obj: Any, dims: dict[str, str]) -> None:
 
 
 def stiffness_from_frequency(f_n: Any, mass: Any) -> float:
-    """k = (2π f_n)² m, Eq. 4 solved for k (SI: Hz, kg -> N/m)."""
+    """The stiffness of a seat from its natural frequency with its occupant (Eq. 4).
+
+    Parameters
+    ----------
+    f_n : float or str
+        Natural frequency of the seat with its occupant, Hz (or a string with units).
+    mass : float or str
+        Occupant mass m, kg (or a string with units, ``"200 lb"``).
+
+    Returns
+    -------
+    float
+        k = (2π f_n)² m, N/m.
+
+    Examples
+    --------
+    >>> round(stiffness_from_frequency("10 Hz", "200 lb"))
+    358142
+    """
     f = parse(f_n, "frequency", "f_n")
     m = parse(mass, "mass", "mass")
     _check(f, "natural frequency", "stiffness")
@@ -114,29 +131,16 @@ def _resolve_stiffness(
     object.__setattr__(obj, name, given)
 
 
-def _primitive(kind: str, z, ops, width):
-    if kind == "linear":
-        return z
-    if kind == "ramp":
-        return ops.ramp(z, width)
-    return ops.step(z, width)
-
-
-def _integral(kind: str, z, ops):
-    """∫ φ(z) dz from z = −offset (u = 0) upward, for u ≥ 0 and offsets ≥ 0."""
-    if kind == "linear":
-        return 0.5 * z * z
-    r = ops.ramp(z)
-    return 0.5 * r * r if kind == "ramp" else r
-
-
 @dataclass(frozen=True)
-class ForceLaw:
+class ForceLaw(_Backbone):
     """Common part of every seat force law.
 
     Every law is built by keyword, with the problem file's names: ``stiffness`` (N/m or a
     string with units), or ``natural_frequency`` with the occupant's ``mass`` instead
-    (Eq. 4).
+    (Eq. 4).  The loading curve and its closed forms (``backbone``, ``work``, ``spring``,
+    ``stored_energy``, ``plastic_dissipation``, ``post_elastic_energy``) come from
+    :class:`seatopt.physics._backbone._Backbone`; this class adds the one-sided contact,
+    the damping and the holding force on the occupant.
 
     Attributes
     ----------
@@ -169,148 +173,127 @@ class ForceLaw:
         k·δ·e^(−d/δ) at a distance d from the nearest kink (e^(−(1 − h/k)·d/δ) near u_m).
     """
 
-    hysteretic: ClassVar[bool] = False
-    if TYPE_CHECKING:
-        # Every law has this field (its initial and unloading stiffness k, N/m); it is
-        # declared by each law so that each may order and default it as the file does.
-        stiffness: float
-
-    def terms(self) -> list[Term]:
-        raise NotImplementedError
-
-    @property
-    def elastic_limit(self) -> float:
-        """Design distortion x_d where yield begins (m); inf for an elastic law."""
-        return math.inf
-
-    @property
-    def break_stroke(self) -> float:
-        """Distortion of the structure u at which the seat breaks (m); inf if never."""
-        return math.inf
-
-    @property
-    def bottoming_stroke(self) -> float:
-        """Distortion at which the seat bottoms (m); inf if never."""
-        return math.inf
-
-    # --- one definition, several evaluations -------------------------------------------
-
-    def backbone(self, u, ops=EXACT):
-        """Loading curve F(u) (N); negative for u < 0 means "no contact"."""
-        width = self.smoothing
-        total = 0.0
-        for kind, coef, offset, _ in self.terms():
-            total = total + coef * _primitive(kind, u - offset, ops, width)
-        return total
-
-    def work(self, u, ops=EXACT):
-        """∫₀ᵘ backbone(s) ds (J) for u ≥ 0 (u is clipped at 0)."""
-        u = ops.ramp(u)
-        total = 0.0
-        for kind, coef, offset, _ in self.terms():
-            total = total + coef * _integral(kind, u - offset, ops)
-        return total
-
-    def spring(self, u, u_max=None, ops=EXACT):
-        """Spring force e(u, u_m) before the one-sided clip (N).
-
-        For a hysteretic law, ``u_max`` is the largest distortion so far; ``None`` means the
-        seat is loading for the first time, on its backbone.
-        """
-        bb = self.backbone(u, ops)
-        if not self.hysteretic or u_max is None:
-            return bb
-        k = self.stiffness
-        line = self.backbone(u_max, ops) + k * (u - u_max)
-        return bb - ops.ramp(bb - line, k * self.smoothing)
-
-    def kink_labels(self) -> list[str]:
-        """Names of the backbone's primitives, in the order a back-end meets them."""
-        return [name for kind, _, _, name in self.terms() if kind != "linear"]
 
     def contact_labels(self, mass: float) -> list[str]:
-        """Names of the one-sided contact primitives, in evaluation order."""
+        """Names of the one-sided contact primitives, in evaluation order.
+
+        Parameters
+        ----------
+        mass : float
+            Occupant mass m, kg (it sets the damping coefficient).
+
+        Returns
+        -------
+        list of str
+            ``["contact"]``, and ``"damper release"`` after it for a damped seat (the
+            clip of e + c·ẋ at 0).
+        """
         c = self.damping(mass)
         return ["contact", "damper release"] if (is_symbolic(c) or c != 0.0) else ["contact"]
 
     def damping(self, mass: float) -> float:
-        """Viscous coefficient c = 2ζ√(k m) (N·s/m)."""
+        """The viscous coefficient of the seat with its occupant.
+
+        Parameters
+        ----------
+        mass : float or CasADi expression
+            Occupant mass m, kg.
+
+        Returns
+        -------
+        float or CasADi expression
+            c = 2ζ√(k m), N·s/m.
+        """
         km = self.stiffness * mass
-        # Fix: math.sqrt of a CasADi symbol (a symbolic k or m) silently returned NaN; use
-        # CasADi's sqrt for symbols so c stays an expression of the optimiser's parameters.
+        # math.sqrt of a CasADi symbol (a symbolic k or m) gives NaN without an error; CasADi's
+        # sqrt keeps c an expression of the optimiser's parameters.
         root = ca.sqrt(km) if is_symbolic(km) else math.sqrt(km)
         return 2.0 * self.damping_ratio * root
 
     def contact_force(self, e, v, c: float, ops=EXACT):
-        """One-sided holding force from the spring force ``e`` and distortion rate ``v``."""
+        """The one-sided holding force from the spring force and the distortion rate.
+
+        Parameters
+        ----------
+        e : float, array or CasADi expression
+            Spring force e (:meth:`spring`), N; e ≤ 0 means no contact.
+        v : float, array or CasADi expression
+            Distortion rate ẋ, m/s.
+        c : float or CasADi expression
+            Viscous coefficient (:meth:`damping`), N·s/m.
+        ops : backend, optional
+            Back-end of the primitives (:mod:`seatopt.physics.backend`): exact by default,
+            ``Smooth()`` for the optimiser, ``Frozen`` for the event-driven simulator.
+
+        Returns
+        -------
+        float, array or CasADi expression
+            F = [e > 0]·max(0, e + c·ẋ), N (max(e, 0) without damping): a seat pushes, it
+            never pulls.
+        """
         width = self.stiffness * self.smoothing
         if is_symbolic(c) or c != 0.0:
             return ops.step(e, width) * ops.ramp(e + c * v, width)
         return ops.ramp(e, width)
 
     def force(self, x, v=0.0, x_max=None, mass: float = 1.0, ops=EXACT):
-        """Holding force F(x, ẋ, history) (N), Eq. 1 generalised.
+        """Holding force F(x, ẋ, history), Eq. 1 generalised.
 
         Parameters
         ----------
-        x, v : distortion (m) and its rate (m/s), numpy arrays, floats or CasADi symbols.
-        x_max : largest distortion so far, including slack (hysteretic laws; default: virgin).
-        mass : occupant mass (kg), for the damping coefficient.
-        ops : back-end (exact by default; ``Smooth()`` for the optimiser's form).
+        x : float, array or CasADi expression
+            Seat distortion, m (slack included).
+        v : float, array or CasADi expression, optional
+            Distortion rate ẋ, m/s; default 0.
+        x_max : float, array or CasADi expression, optional
+            Largest distortion so far, m, slack included (hysteretic laws); default: a
+            virgin seat, loading on its backbone.
+        mass : float, optional
+            Occupant mass, kg, for the damping coefficient; default 1.
+        ops : backend, optional
+            Back-end of the primitives (:mod:`seatopt.physics.backend`): exact by default,
+            ``Smooth()`` for the optimiser, ``Frozen`` for the event-driven simulator.
+
+        Returns
+        -------
+        float, array or CasADi expression
+            The force of the seat on the occupant, N (≥ 0).
+
+        Examples
+        --------
+        >>> seat = ElasticPlastic(stiffness=1e5, strength=2000.0)
+        >>> [round(float(seat.force(x)), 6) for x in (0.01, 0.05)]  # elastic, then yielded
+        [1000.0, 2000.0]
+        >>> round(float(seat.force(0.045, x_max=0.05)), 6)  # unloading from x = 5 cm
+        1500.0
         """
         u = x - self.slack
         u_max = None if x_max is None else x_max - self.slack
         e = self.spring(u, u_max, ops)
         return self.contact_force(e, v, self.damping(mass), ops)
 
-    # --- energies ----------------------------------------------------------------------
-
-    def stored_energy(self, u, u_max=None, ops=EXACT):
-        """Recoverable elastic energy at distortion u (J)."""
-        if not self.hysteretic:
-            return self.work(u, ops)
-        e = ops.ramp(self.spring(u, u_max, ops))
-        return e * e / (2.0 * self.stiffness)
-
-    def plastic_dissipation(self, u_max, ops=EXACT):
-        """Energy dissipated by loading to u_m along the backbone (J): ∫₀^u_m F − F(u_m)²/2k."""
-        if not self.hysteretic:
-            return 0.0 * u_max
-        f = self.backbone(u_max, ops)
-        return self.work(u_max, ops) - f * f / (2.0 * self.stiffness)
-
-    def post_elastic_energy(self, u_max, ops=EXACT):
-        """Area under the loading curve beyond the elastic limit up to u_m (J), Fig. 14."""
-        x_d = self.elastic_limit
-        if not is_symbolic(x_d) and not math.isfinite(x_d):  # math.isfinite(SX) is False
-            return 0.0 * u_max
-        return ops.ramp(self.work(u_max, ops) - self.work(x_d, ops))
-
-    @property
-    def energy_capacity(self) -> float:
-        """Energy the seat absorbs beyond its elastic limit before it breaks (J)."""
-        if not math.isfinite(self.break_stroke):
-            return math.inf
-        return float(self.post_elastic_energy(self.break_stroke))
-
-    def _check_hysteretic(self, what: str) -> None:
-        """The min() form of unloading needs backbone slopes ≤ k and backbone ≤ k·u."""
-        if any(is_symbolic(c) or is_symbolic(o) for _, c, o, _ in self.terms()):
-            return
-        k = self.stiffness
-        slope = 0.0
-        for kind, coef, _, _ in sorted(self.terms(), key=lambda t: t[2]):
-            if kind in ("linear", "ramp"):
-                slope += coef
-            if slope > k * (1 + 1e-12):
-                raise ValueError(f"{what}: the loading slope may not exceed the stiffness k")
-            if kind == "step" and coef > 0:
-                raise ValueError(f"{what}: the force may not jump up beyond the elastic limit")
-
 
 @dataclass(frozen=True, kw_only=True)
 class Elastic(ForceLaw):
     """Linear elastic seat, F = k x (Eq. 1), unbounded.
+
+    Parameters
+    ----------
+    stiffness : float or str, optional
+        Initial (and unloading) stiffness k, N/m.  Give it, or
+        ``natural_frequency`` with ``mass``.
+    slack : float or str, optional
+        Gap s before the occupant reaches the seat structure, m (Fig. 28); default 0.
+    damping_ratio : float, optional
+        Viscous damping ratio ζ of the initial stiffness, c = 2ζ√(k m), acting in contact
+        only; default 0.
+    smoothing : float or str, optional
+        Distortion band δ over which the optimiser's smooth form rounds each kink, m
+        (see :class:`ForceLaw`); default 1e-4 m.
+    natural_frequency : float or str, optional
+        Natural frequency f_n of the seat with its occupant, Hz: k = (2π f_n)² m (Eq. 4).
+    mass : float or str, optional
+        Occupant mass m, kg, given with ``natural_frequency`` to set k (not stored).
 
     Examples
     --------
@@ -334,6 +317,13 @@ class Elastic(ForceLaw):
         _check(self.smoothing, "smoothing", "elastic seat")
 
     def terms(self) -> list[Term]:
+        """The backbone's one term: k·u.
+
+        Returns
+        -------
+        list of tuple
+            ``[("linear", k, 0, "")]`` (see :meth:`ForceLaw.terms`).
+        """
         return [("linear", self.stiffness, 0.0, "")]
 
 
@@ -345,6 +335,33 @@ class ElasticPlastic(ForceLaw):
     hardening slope h < k) up to the break stroke x_b, where the link breaks (F = 0).
     Unloading is elastic with stiffness k, leaving a permanent set; reloading retraces the
     unloading line, so a second deceleration meets the residual strength.
+
+    Parameters
+    ----------
+    strength : float or str
+        Strength F_d, the force at the elastic limit x_d = F_d/k, N.
+    stiffness : float or str, optional
+        Initial (and unloading) stiffness k, N/m.  Give it, or
+        ``natural_frequency`` with ``mass``.
+    slack : float or str, optional
+        Gap s before the occupant reaches the seat structure, m (Fig. 28); default 0.
+    damping_ratio : float, optional
+        Viscous damping ratio ζ of the initial stiffness, c = 2ζ√(k m), acting in contact
+        only; default 0.
+    smoothing : float or str, optional
+        Distortion band δ over which the optimiser's smooth form rounds each kink, m
+        (see :class:`ForceLaw`); default 1e-4 m.
+    natural_frequency : float or str, optional
+        Natural frequency f_n of the seat with its occupant, Hz: k = (2π f_n)² m (Eq. 4).
+    mass : float or str, optional
+        Occupant mass m, kg, given with ``natural_frequency`` to set k (not stored).
+    plateau : float or str, optional
+        Post-elastic plateau force F_p ≤ F_d, N; default F_d (no drop at yield).
+    hardening : float or str, optional
+        Slope h < k of the post-elastic branch, N/m; default 0 (a flat plateau).
+    break_stroke : float or str, optional
+        Distortion of the structure x_b at which the link breaks (F = 0 from there), m;
+        default inf (never).
     """
 
     strength: float
@@ -384,9 +401,10 @@ class ElasticPlastic(ForceLaw):
         _check(self.slack, "slack", what, positive=False)
         _check(self.damping_ratio, "damping ratio", what, positive=False)
         _check(self.smoothing, "smoothing", what)
-        if not is_symbolic(self.plateau, self.strength) and self.plateau > self.strength:
+        plateau = self._plateau_or_strength
+        if not is_symbolic(plateau, self.strength) and plateau > self.strength:
             raise ValueError(
-                f"{what}: plateau force {self.plateau:g} N exceeds the strength "
+                f"{what}: plateau force {plateau:g} N exceeds the strength "
                 f"{self.strength:g} N; a rising curve is modelled by 'hardening'"
             )
         if not is_symbolic(self.hardening, self.stiffness) and self.hardening >= self.stiffness:
@@ -403,15 +421,29 @@ class ElasticPlastic(ForceLaw):
 
     @property
     def elastic_limit(self):
+        """Design distortion x_d = F_d/k where yield begins, m."""
         return self.strength / self.stiffness
 
+    @property
+    def _plateau_or_strength(self) -> float:
+        """Post-elastic plateau force F_p (N): ``plateau``, or the strength F_d if None."""
+        return self.strength if self.plateau is None else self.plateau
+
     def terms(self) -> list[Term]:
+        """The backbone's terms: k·u, a ramp of slope h − k at x_d, a step F_p − F_d there.
+
+        Returns
+        -------
+        list of tuple
+            The linear term, the ``"yield"`` ramp and, if the plateau lies below the
+            strength, the ``"yield"`` step (see :meth:`ForceLaw.terms`).
+        """
         x_d = self.elastic_limit
         out: list[Term] = [
             ("linear", self.stiffness, 0.0, ""),
             ("ramp", self.hardening - self.stiffness, x_d, "yield"),
         ]
-        drop = self.plateau - self.strength
+        drop = self._plateau_or_strength - self.strength
         if is_symbolic(drop) or drop != 0.0:
             out.append(("step", drop, x_d, "yield"))
         return out
@@ -422,6 +454,28 @@ class Duplex(ForceLaw):
     """The report's duplex seat (Figs. 16–17): stiff (k₁) up to a preload P, soft (k₂) above.
 
     Elastic: it unloads along the same curve (an elastic band holds the pedestal halves).
+
+    Parameters
+    ----------
+    preload : float or str
+        Preload P, the force at the knee, N.
+    soft_stiffness : float or str
+        Stiffness k₂ above the preload, N/m.
+    stiffness : float or str, optional
+        Stiffness k₁ below the preload, N/m.  Give it, or
+        ``natural_frequency`` with ``mass``.
+    slack : float or str, optional
+        Gap s before the occupant reaches the seat structure, m (Fig. 28); default 0.
+    damping_ratio : float, optional
+        Viscous damping ratio ζ of the initial stiffness, c = 2ζ√(k m), acting in contact
+        only; default 0.
+    smoothing : float or str, optional
+        Distortion band δ over which the optimiser's smooth form rounds each kink, m
+        (see :class:`ForceLaw`); default 1e-4 m.
+    natural_frequency : float or str, optional
+        Natural frequency f_n of the seat with its occupant, Hz: k = (2π f_n)² m (Eq. 4).
+    mass : float or str, optional
+        Occupant mass m, kg, given with ``natural_frequency`` to set k (not stored).
     """
 
     preload: float
@@ -454,6 +508,13 @@ class Duplex(ForceLaw):
         return self.preload / self.stiffness
 
     def terms(self) -> list[Term]:
+        """The backbone's terms: k₁·u and a ramp of slope k₂ − k₁ at the knee P/k₁.
+
+        Returns
+        -------
+        list of tuple
+            The linear term and the ``"preload"`` ramp (see :meth:`ForceLaw.terms`).
+        """
         return [
             ("linear", self.stiffness, 0.0, ""),
             ("ramp", self.soft_stiffness - self.stiffness, self.knee, "preload"),
@@ -467,6 +528,29 @@ class Crushable(ForceLaw):
     A stiff elastic onset (stiffness k) up to the crush force F_c, a constant F_c while it
     crushes, and beyond the stroke S (the space below the seat pan) the seat bottoms on the
     floor structure, stiff again (stiffness k).  Unloading is elastic with stiffness k.
+
+    Parameters
+    ----------
+    crush_force : float or str
+        Crush force F_c, the constant force while the absorber crushes, N.
+    stroke : float or str, optional
+        Stroke S available before bottoming (the space below the seat pan), m; default
+        0.2032 m (8 in).
+    stiffness : float or str, optional
+        Initial (and unloading) stiffness k, N/m; default 1e7 N/m.  Give it, or
+        ``natural_frequency`` with ``mass``.
+    slack : float or str, optional
+        Gap s before the occupant reaches the seat structure, m (Fig. 28); default 0.
+    damping_ratio : float, optional
+        Viscous damping ratio ζ of the initial stiffness, c = 2ζ√(k m), acting in contact
+        only; default 0.
+    smoothing : float or str, optional
+        Distortion band δ over which the optimiser's smooth form rounds each kink, m
+        (see :class:`ForceLaw`); default 1e-5 m.
+    natural_frequency : float or str, optional
+        Natural frequency f_n of the seat with its occupant, Hz: k = (2π f_n)² m (Eq. 4).
+    mass : float or str, optional
+        Occupant mass m, kg, given with ``natural_frequency`` to set k (not stored).
     """
 
     crush_force: float
@@ -505,13 +589,23 @@ class Crushable(ForceLaw):
 
     @property
     def elastic_limit(self):
+        """End of the elastic onset F_c/k, where crushing begins, m."""
         return self.crush_force / self.stiffness
 
     @property
     def bottoming_stroke(self):
+        """The stroke S, beyond which the seat bottoms on the floor structure, m."""
         return self.stroke
 
     def terms(self) -> list[Term]:
+        """The backbone's terms: k·u, a ramp of slope −k at F_c/k, a ramp of slope k at S.
+
+        Returns
+        -------
+        list of tuple
+            The linear term, the ``"crush"`` ramp and the ``"bottoming"`` ramp (see
+            :meth:`ForceLaw.terms`).
+        """
         return [
             ("linear", self.stiffness, 0.0, ""),
             ("ramp", -self.stiffness, self.elastic_limit, "crush"),
@@ -533,8 +627,13 @@ def from_static_test(
 
     Parameters
     ----------
-    path : CSV file with a length column and a force column (units in the header), or
-    deflection, force : arrays in SI (m, N).
+    path : str or Path, optional
+        CSV file with a length column and a force column, units in the header; or give
+        ``deflection`` and ``force`` instead.
+    deflection : array_like, optional
+        Measured deflections, m (or quantities with units).
+    force : array_like, optional
+        Measured forces at those deflections, N.
     linearity : float
         The elastic limit is the last sample before the force first falls more than this
         fraction below the initial elastic line k·x.

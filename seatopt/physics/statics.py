@@ -22,8 +22,27 @@ def force_deflection(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Validated arrays of a measured force–deflection curve (m, N).
 
-    Raises ValueError naming ``what`` and the rule: equal 1-D lengths, at least
-    ``min_samples`` samples, finite numbers, strictly increasing deflection.
+    Parameters
+    ----------
+    deflection : array_like
+        Deflections of the static test (m), strictly increasing.
+    force : array_like
+        The force at each deflection (N).
+    what : str
+        The quantity being computed from the curve, named in error messages.
+    min_samples : int
+        The fewest samples accepted.
+
+    Returns
+    -------
+    deflection, force : numpy.ndarray
+        The curve as 1-D float arrays (m, N).
+
+    Raises
+    ------
+    ValueError
+        Naming ``what`` and the rule: equal 1-D lengths, at least ``min_samples`` samples,
+        finite numbers, strictly increasing deflection.
     """
     x = np.asarray(deflection, dtype=float)
     f = np.asarray(force, dtype=float)

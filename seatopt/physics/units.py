@@ -43,7 +43,7 @@ G0 = 9.80665
 G_REPORT = 32.0 * 0.3048
 """The report's g, 32 ft/s² in m/s²."""
 
-ureg = pint.UnitRegistry()
+ureg: pint.UnitRegistry = pint.UnitRegistry()
 ureg.define("cps = hertz")
 
 DIMENSIONS: dict[str, str] = {
@@ -108,8 +108,8 @@ def parse(value: Any, dimension: str, name: str = "value", g: float = G0) -> flo
     target = DIMENSIONS[dimension]
     if isinstance(value, bool):
         raise UnitError(f"{name}: expected a number or a quantity string, got {value!r}")
-    # Fix: numpy scalars such as np.int64 or np.float32 (what indexing an array gives) are
-    # not int/float subclasses and were refused as "not a number"; accept any real number.
+    # Any real number, numpy scalars such as np.int64 or np.float32 (what indexing an array
+    # gives) included: they are not int/float subclasses.
     if isinstance(value, numbers.Real):
         return float(value)
     if not isinstance(value, str):
@@ -117,7 +117,7 @@ def parse(value: Any, dimension: str, name: str = "value", g: float = G0) -> flo
     registry = ureg
     text = _prepare(value, dimension, g)
     try:
-        q = registry.Quantity(text)
+        q: pint.Quantity = registry.Quantity(text)
     except Exception as exc:  # pint raises several unrelated types for bad strings
         raise UnitError(f"{name}: cannot read {value!r} as a quantity ({exc})") from None
     if not isinstance(q, pint.Quantity):
@@ -135,7 +135,34 @@ def parse(value: Any, dimension: str, name: str = "value", g: float = G0) -> flo
 
 
 def convert(si_value: float, unit: str, dimension: str, g: float = G0) -> float:
-    """Express an SI value in ``unit`` (e.g. ``convert(0.3048, "in", "length") == 12``)."""
+    """Express an SI value in another unit.
+
+    Parameters
+    ----------
+    si_value : float
+        The value in the SI unit of ``dimension`` (see :data:`DIMENSIONS`).
+    unit : str
+        The unit wanted, as :func:`parse` reads it (``"in"``, ``"g"``, ``"lbf"``, ...).
+    dimension : str
+        One of :data:`DIMENSIONS`; ``unit`` must have it.
+    g : float
+        m/s² per g, for ``unit`` ``"g"`` in an acceleration.
+
+    Returns
+    -------
+    float
+        The value in ``unit``.
+
+    Raises
+    ------
+    UnitError
+        If ``unit`` cannot be parsed or is not of ``dimension``.
+
+    Examples
+    --------
+    >>> round(convert(0.3048, "in", "length"), 9)
+    12.0
+    """
     one = parse(f"1 {unit}", dimension, name=unit, g=g)
     return si_value / one
 
@@ -167,7 +194,7 @@ def _find_columns(header: list[str], dims: tuple[str, ...], path: str, g: float)
                 continue
     for dim in dims:
         if dim not in found:
-            # Improvement: keep parse()'s pound-force hint, which the column search swallowed.
+            # parse()'s pound-force hint, which the column search above does not pass on.
             hint = ""
             if dim in ("force", "stiffness") and any("lb" in h and "lbf" not in h for h in header):
                 hint = "; a pound of force is written 'lbf'"
@@ -180,6 +207,20 @@ def read_csv(path: str | Path, dims: tuple[str, ...], g: float = G0) -> list[np.
 
     The first row is a header, each cell ``name (unit)`` or ``name [unit]``; for each
     dimension in ``dims`` the first column whose unit has that dimension is returned.
+
+    Parameters
+    ----------
+    path : str or Path
+        The CSV file (UTF-8).
+    dims : tuple of str
+        The dimensions wanted, each one of :data:`DIMENSIONS`, in the order returned.
+    g : float
+        m/s² per g, for a column in g.
+
+    Returns
+    -------
+    list of numpy.ndarray
+        One array per dimension in ``dims``, in its SI unit (see :data:`DIMENSIONS`).
 
     Raises
     ------
@@ -201,7 +242,7 @@ def read_csv(path: str | Path, dims: tuple[str, ...], g: float = G0) -> list[np.
     if not rows:
         raise ValueError(f"{path}: the file is empty; expected a header row and samples")
     columns = _find_columns(rows[0], dims, path, g)
-    out = [[] for _ in dims]
+    out: list[list[float]] = [[] for _ in dims]
     for i, row in enumerate(rows[1:], start=2):
         for k, (j, scale) in enumerate(columns):
             try:

@@ -20,7 +20,21 @@ SEPARATION = 0.15
 
 def basins(rows: list[Row], count: int) -> list[Row]:
     """Up to ``count`` starts from ranked rows (best first), pairwise at least
-    :data:`SEPARATION` apart."""
+    :data:`SEPARATION` apart.
+
+    Parameters
+    ----------
+    rows : list of Row
+        Designs ranked best first.
+    count : int
+        Starts wanted at most.
+
+    Returns
+    -------
+    list of Row
+        The starts, best first: each the best row at least :data:`SEPARATION` (largest
+        scaled coordinate) from every start before it.
+    """
     out: list[Row] = []
     for row in rows:
         if len(out) >= count:

@@ -9,6 +9,7 @@ import time
 
 import numpy as np
 
+from ..physics.seats import ElasticPlastic
 from .exact import FEASIBLE, Exact, Row, exact_row
 from .model import Free, Sizing, SizingResult, design_values
 
@@ -80,6 +81,22 @@ def _certificate(problem: Sizing, cand: dict, rows: list[Row]) -> dict:
 
 
 def failed(problem: Sizing, why: str, t_start: float) -> SizingResult:
+    """The answer of a solve that found no design to report.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    why : str
+        What went wrong, the result's message.
+    t_start : float
+        The solve's start, a :func:`time.perf_counter` time.
+
+    Returns
+    -------
+    SizingResult
+        Status ``failed``, no design and no load case figures.
+    """
     return SizingResult(
         status="failed",
         success=False,
@@ -109,6 +126,30 @@ def result(
     design exists (``better`` names it), or the answer is itself a screened design, not
     a local solve's; ``infeasible``: no design meets the limits and IPOPT or the physical
     limit (:func:`diagnosis`) says none can; ``unverified`` otherwise.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        The free design parameters, in the order of s.
+    cand : dict
+        The best candidate (:func:`seatopt.sizing.local.candidate`, or :func:`unsolved`).
+    rows : list of Row
+        The screened designs, ranked best first.
+    t_start : float
+        The solve's start, a :func:`time.perf_counter` time.
+    starts : int
+        The number of local solves started.
+    why : dict or None
+        The :func:`diagnosis` of an infeasible answer, if already made.
+
+    Returns
+    -------
+    SizingResult
+        The status, the design (SI), the exact figures of every load case, the NLP's own
+        figures, the binding constraints with their prices (:func:`_active`), the
+        diagnosis, a better screened design if any, and the certificate.
     """
     exact, values = cand["exact"], cand["values"]
     status = "optimal" if cand["verified"] else "unverified"
@@ -141,7 +182,10 @@ def result(
     for a in problem.axes:
         seat = a.seat(values[a.name], problem.mass, 1e-4)
         design[a.name].update(stiffness=float(seat.stiffness))
+        if not isinstance(seat, ElasticPlastic):
+            continue  # the only law with a plateau or a strength family
         if "plateau" in design[a.name]:  # as the seat holds it (an NLP's round-off clipped)
+            assert seat.plateau is not None  # the law sets it to the strength if not given
             design[a.name]["plateau"] = float(seat.plateau)
         if a.family is not None:
             design[a.name].update(strength=float(seat.strength))
@@ -182,7 +226,24 @@ def diagnosis(problem: Sizing, exact: list[Exact]) -> dict:
     (:func:`seatopt.bounds.check_feasible`, a lower bound valid for every seat, passive or
     active) of each load case whose axis has a peak tolerance.  For a pulse family the
     bound is taken at the pulse's own secondary timing: one member that no seat survives
-    is enough to prove the family impossible."""
+    is enough to prove the family impossible.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    exact : list of Exact
+        The best design's exact runs, one per load case.
+
+    Returns
+    -------
+    dict
+        ``violated``: the limits exceeded, each with its load case, axis, value, limit,
+        excess and unit (m, g or none); ``physical_limit``: per load case with a peak
+        tolerance, whether no seat can meet it (``no_seat_can``), the least peak (g) and
+        stroke (m) and the verdict's text; ``no_seat_can``: whether any load case is
+        impossible.
+    """
     from ..bounds import check_feasible
 
     violated, limits = [], []
@@ -234,8 +295,19 @@ _SI_UNIT = {"natural_frequency": "Hz", "soft_frequency": "Hz", "break_stroke": "
 
 
 def worth_text(active: dict) -> str:
-    """What relaxing an active constraint or bound (a row of ``SizingResult.active``) is
-    worth."""
+    """What relaxing an active constraint or bound is worth, as text.
+
+    Parameters
+    ----------
+    active : dict
+        A row of ``SizingResult.active``.
+
+    Returns
+    -------
+    str
+        The objective's change per unit of the limit: per inch of stroke, per g of peak,
+        per unit of DRI, or per SI unit of a design variable's bound.
+    """
     if active["constraint"].startswith("bound"):
         per = _SI_UNIT.get(active["per"], "N")
         return f"{active['d_objective_d_limit']:+.4g} {active['unit']} per {per} of the bound"
@@ -272,6 +344,7 @@ def _active(problem: Sizing, free: list[Free], cand: dict) -> list[dict]:
             "DRI": (axis.dri_limit, "DRI", None),
             "peak limit": (axis.peak_limit, "m/s^2", ("d_objective_per_g", problem.g)),
         }.get(kind, (axis.stroke_limit, "m", ("d_objective_per_inch", 0.0254)))
+        assert limit is not None  # a group exists only for a limit the axis has
         per_si = -lam_sum * scale / limit
         row = {
             "constraint": kind,
@@ -305,7 +378,26 @@ def _active(problem: Sizing, free: list[Free], cand: dict) -> list[dict]:
 
 
 def unsolved(problem: Sizing, free: list[Free], row, why: str) -> dict:
-    """A candidate from an exactly simulated design that no NLP was solved for."""
+    """A candidate from an exactly simulated design that no NLP was solved for.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        The free design parameters, in the order of s.
+    row : Row
+        The design with its exact runs, objective and violation
+        (:func:`seatopt.sizing.exact.exact_row`).
+    why : str
+        Why no NLP was solved, the candidate's return status.
+
+    Returns
+    -------
+    dict
+        A candidate as :func:`seatopt.sizing.local.candidate` makes one, unverified,
+        without NLP (``nlp`` None, its figures NaN).
+    """
     violation, objective, s, exact = row.violation, row.objective, row.s, row.exact
     stats = {"return_status": why, "iter_count": 0, "f": math.nan, "lam_g": np.zeros(0)}
     stats["lam_x"] = np.zeros(0)

@@ -36,7 +36,25 @@ figures' own accuracy is about 1e-10)."""
 
 def corner_optimum(problem: Sizing, free: list[Free], start: Row) -> dict | None:
     """The candidate answer at ``start`` if it is a vertex optimum (see the module), with
-    the price of each binding bound in ``active``; else None."""
+    the price of each binding bound in ``active``.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        Its free parameters (:func:`seatopt.sizing.model.free_variables`).
+    start : Row
+        The best descended design.
+
+    Returns
+    -------
+    dict or None
+        ``{"s", "row", "active"}``: the scaled design, its exact :class:`Row` and one
+        ``active`` entry per binding bound with d(objective)/d(bound) and the NLP-scaled
+        multiplier; None unless every limit has :data:`SLACK` and the objective rises into
+        the box along every parameter that moves it.
+    """
     here = exact_row(problem, free, start.s)
     if here is None or here.violation > FEASIBLE or here.excess > -SLACK:
         return None

@@ -34,7 +34,22 @@ _LAST_STEP = 2.0**-15
 
 def descend(problem: Sizing, free: list[Free], rows: list[Row]) -> list[Row]:
     """The best :data:`COUNT` rows descended (see the module docstring), with every other
-    row, ranked again."""
+    row, ranked again.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        Its free parameters (:func:`seatopt.sizing.model.free_variables`).
+    rows : list of Row
+        The screened designs, ranked (best first, :attr:`Row.key`).
+
+    Returns
+    -------
+    list of Row
+        The descended designs and the rest of ``rows``, ranked again.
+    """
     if not rows or not free:
         return rows
     current = list(rows[:COUNT])
@@ -69,7 +84,26 @@ REPAIR_STEPS = 12  # bisections of the segment: 1/4096 of it
 def repair(problem: Sizing, free: list[Free], candidate: Row, rows: list[Row]) -> Row | None:
     """``candidate`` as it is if it holds at its true worst start (exact figures), else the
     design nearest to it on the segment to the nearest screened design that holds there
-    (bisection to 1/2^:data:`REPAIR_STEPS` of the segment); None if neither exists."""
+    (bisection to 1/2^:data:`REPAIR_STEPS` of the segment).
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        Its free parameters (:func:`seatopt.sizing.model.free_variables`).
+    candidate : Row
+        The design to repair (figures possibly from the screen's sweep of starts).
+    rows : list of Row
+        The screened designs; the anchors are those feasible with more than 1 % slack,
+        the eight nearest to ``candidate`` (largest coordinate) tried in turn.
+
+    Returns
+    -------
+    Row or None
+        The repaired design, exact at its true worst start; None if neither the candidate
+        nor any segment to an anchor gives a design that holds.
+    """
     exact = exact_row(problem, free, candidate.s)
     if exact is None:
         return None
@@ -87,7 +121,27 @@ def repair(problem: Sizing, free: list[Free], candidate: Row, rows: list[Row]) -
 def along(problem: Sizing, free: list[Free], s: np.ndarray, d: np.ndarray, reach: float = 0.1):
     """The design nearest to ``s`` on the ray s + t·d (t ≤ ``reach``, clipped to the box)
     that holds at its true worst start: steps doubling from reach/1024 until one holds,
-    then bisection between it and the last that did not; None if none within reach."""
+    then bisection between it and the last that did not.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        Its free parameters (:func:`seatopt.sizing.model.free_variables`).
+    s : numpy.ndarray
+        The scaled design to start from.
+    d : numpy.ndarray
+        The direction, in the scaled box.
+    reach : float
+        The largest step t along ``d``.
+
+    Returns
+    -------
+    Row or None
+        The nearest design that holds; None if none within reach, or ``s`` sits on the
+        box's edge in direction ``d``.
+    """
     lo, t = 0.0, reach / 1024
     while t <= reach * (1 + 1e-12):
         trial = np.clip(s + t * d, 0.0, 1.0)
@@ -106,7 +160,25 @@ def _holds(row) -> bool:
 def toward(problem: Sizing, free: list[Free], inside: np.ndarray, target: np.ndarray):
     """The design nearest to ``target`` on the segment from ``inside`` (scaled designs)
     that holds at its true worst start, by bisection to 1/2^:data:`REPAIR_STEPS` of the
-    segment; None if ``inside`` itself does not hold."""
+    segment.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        Its free parameters (:func:`seatopt.sizing.model.free_variables`).
+    inside : numpy.ndarray
+        A scaled design that holds.
+    target : numpy.ndarray
+        The scaled design to approach.
+
+    Returns
+    -------
+    Row or None
+        The design that holds nearest to ``target``; None if ``inside`` itself does not
+        hold.
+    """
     best = exact_row(problem, free, inside)
     if best is None or best.violation > FEASIBLE:
         return None

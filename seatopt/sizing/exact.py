@@ -35,20 +35,63 @@ __all__ = [
 
 
 def worst_timing(case: LoadCase) -> bool:
-    """Whether the load case's secondary pulse may start anywhere (its worst start)."""
+    """Whether the load case's secondary pulse may start anywhere (its worst start).
+
+    Parameters
+    ----------
+    case : LoadCase
+        The load case.
+
+    Returns
+    -------
+    bool
+        True for a ``worst`` case whose pulse is a composite with at least one secondary.
+    """
     return case.worst and isinstance(case.pulse, pulses.Composite) and bool(case.pulse.secondaries)
 
 
 def scenario_pulse(case: LoadCase, start: float | None) -> pulses.Pulse:
+    """The load case's pulse with its secondary pulse starting at ``start``.
+
+    Parameters
+    ----------
+    case : LoadCase
+        The load case.
+    start : float or None
+        Start of the secondary pulse (s); None for the pulse as the case gives it.
+
+    Returns
+    -------
+    seatopt.physics.pulses.Pulse
+        The pulse the seat meets in this scenario.
+
+    Raises
+    ------
+    TypeError
+        If a start is given for a pulse that is not a composite (it has no secondary).
+    """
+    pulse = case.pulse
     if start is None:
-        return case.pulse
-    return case.pulse.with_secondary_start(start)
+        return pulse
+    if not isinstance(pulse, pulses.Composite):
+        raise TypeError(f"load case {case.name}: only a composite pulse has a secondary start")
+    return pulse.with_secondary_start(start)
 
 
 class Runs:
     """The reference trajectories of one design on one load case, run on demand at a
     secondary start and kept: the NLP's windows and knots come from them, while every
-    figure the solver judges by comes from the batch simulator (:func:`exact_case`)."""
+    figure the solver judges by comes from the batch simulator (:func:`exact_case`).
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    values : dict
+        The design, {axis: {parameter: SI value}}.
+    case : LoadCase
+        The load case run.
+    """
 
     def __init__(self, problem: Sizing, values: dict, case: LoadCase):
         self.problem, self.values, self.case = problem, values, case
@@ -56,18 +99,55 @@ class Runs:
         self._runs: dict = {}
 
     def trajectory(self, start: float | None):
+        """The reference run at a secondary start, simulated once and then kept.
+
+        Parameters
+        ----------
+        start : float or None
+            Start of the secondary pulse (s, kept to 1e-12 s); None for the case's own
+            pulse.
+
+        Returns
+        -------
+        Trajectory
+            The run of :func:`seatopt.physics.simulate.simulate`: trajectory and events.
+        """
         key = None if start is None else round(float(start), 12)
         if key not in self._runs:
             self._runs[key] = reference_run(self.problem, self.values, self.case, start)
         return self._runs[key]
 
     def kinks(self, start: float | None) -> tuple[float, ...]:
-        """The times of the run's events (the mesh's knots)."""
+        """The times of the run's events (the mesh's knots).
+
+        Parameters
+        ----------
+        start : float or None
+            Start of the secondary pulse (s); None for the case's own pulse.
+
+        Returns
+        -------
+        tuple of float
+            The event times (s), in order.
+        """
         return tuple(e.t for e in self.trajectory(start).events)
 
     def windows(self, start: float | None, split: bool = False) -> list[Window]:
-        """The run's windows (:func:`_windows`); ``split`` cuts them at unloadings too,
-        except with a spine model, whose states a cut would restart."""
+        """The run's windows (:func:`run_windows`).
+
+        Parameters
+        ----------
+        start : float or None
+            Start of the secondary pulse (s); None for the case's own pulse.
+        split : bool
+            Cut the windows at unloadings too, except with a spine model, whose states a
+            cut would restart.
+
+        Returns
+        -------
+        list of Window
+            The windows in time order.
+        """
         tr = self.trajectory(start)
         return run_windows(scenario_pulse(self.case, start), tr, split and not self.spine)
 
@@ -75,38 +155,86 @@ class Runs:
 @dataclass
 class Exact:
     """Exact figures of one design on one load case, at the worst secondary start where the
-    secondary may start anywhere (:func:`seatopt.batch.worst_case`)."""
+    secondary may start anywhere (:func:`seatopt.physics.batch.worst_case`).
+
+    Parameters
+    ----------
+    peak : float
+        Largest occupant deceleration (m/s²).
+    stroke : float
+        Largest seat distortion, slack included (m).
+    broke : bool
+        Whether an elastic–plastic seat reached its break stroke (at any start).
+    post_elastic : float
+        Energy absorbed beyond the elastic limit (J); where the secondary may start
+        anywhere, in the run of the largest stroke (the screen's: the largest over its
+        sweep of starts).
+    bottomed : bool
+        Whether a crushable absorber bottomed (at any start).
+    peak_start : float or None
+        Secondary start of the largest peak (s); None where the start is fixed.
+    stroke_start : float or None
+        Secondary start of the largest stroke (s); None where the start is fixed.
+    runs : Runs
+        The reference trajectories, run on demand.
+    dri : float
+        The largest Dynamic Response Index over the starts (0 unless the axis limits it).
+    """
 
     peak: float
     stroke: float
     broke: bool
     post_elastic: float
     bottomed: bool
-    peak_start: float | None  # the start of the largest peak
-    stroke_start: float | None  # the start of the largest stroke
-    runs: Runs  # the reference trajectories, on demand
-    dri: float = 0.0  # the largest DRI over the starts (0 unless the axis limits it)
+    peak_start: float | None
+    stroke_start: float | None
+    runs: Runs
+    dri: float = 0.0
 
 
 @dataclass(frozen=True)
 class Window:
     """One deceleration of a load case's pulse as the exact run met it, or a piece of one
-    (see :func:`_windows`): from t0 to t_next, the next window's start, which continues
-    from this one's end state."""
+    (see :func:`run_windows`): from t0 to t_next, the next window's start, which continues
+    from this one's end state.
+
+    Parameters
+    ----------
+    t0 : float
+        Start of the window (s).
+    t_next : float
+        Start of the next window (s), infinite for the last.
+    part_end : float
+        End of the deceleration the window belongs to (s).
+    t_top : float
+        When the largest stroke in the window is reached (s).
+    at_unloading : bool
+        It starts where the seat unloads (a cut).
+    later : bool
+        It is a later deceleration's last window.
+    at_top : bool
+        It starts at its deceleration's largest stroke (a moving cut).
+    """
 
     t0: float
     t_next: float
     part_end: float
-    t_top: float  # when the largest stroke in the window is reached
-    at_unloading: bool = False  # it starts where the seat unloads (a cut)
-    later: bool = False  # it is a later deceleration's last window
-    at_top: bool = False  # it starts at its deceleration's largest stroke (a moving cut)
+    t_top: float
+    at_unloading: bool = False
+    later: bool = False
+    at_top: bool = False
 
     def t_end(self) -> float:
         """The transcription's horizon: the next window's start (whose state it hands
         on), else a quarter past the pulse or the largest stroke; a later deceleration
         gets twice its reach, since when the occupant meets it again after the rebound
-        moves with the design."""
+        moves with the design.
+
+        Returns
+        -------
+        float
+            The horizon (s).
+        """
         if math.isfinite(self.t_next):
             return self.t_next
         reach = max(self.part_end, self.t_top) - self.t0
@@ -135,6 +263,21 @@ def run_windows(pulse: pulses.Pulse, tr, split: bool = False) -> list[Window]:
     model, whose states a cut would restart.  Cuts closer than :data:`CUT_GAP` to the
     window's start, to each other or to the largest stroke are dropped: they would only
     make windows too short to mesh.
+
+    Parameters
+    ----------
+    pulse : seatopt.physics.pulses.Pulse
+        The pulse of the run (a secondary, if any, at the run's start).
+    tr : Trajectory
+        The exact run (:func:`seatopt.physics.simulate.simulate`): times ``t``,
+        distortions ``x`` and ``events``.
+    split : bool
+        Cut at unloadings before the largest stroke too.
+
+    Returns
+    -------
+    list of Window
+        The windows in time order.
     """
     parts = pulse.pulses if isinstance(pulse, pulses.Sequence) else (pulse,)
     starts = [0.0] + [p.start for p in parts[1:]]
@@ -167,14 +310,37 @@ CUT_GAP = 1e-3  # s; the shortest window a cut may make
 def exact_case(problem: Sizing, values: dict, case: LoadCase, refine: bool = True) -> Exact:
     """The design's exact figures on the load case from the batch simulator: at the worst
     secondary start to 1e-6 s where it may start anywhere (``refine``; without it, the
-    best start of the dense sweep alone, a screening's figure), else at the case's own."""
+    best start of the dense sweep alone, a screening's figure), else at the case's own.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    values : dict
+        The design, {axis: {parameter: SI value}}.
+    case : LoadCase
+        The load case.
+    refine : bool
+        Refine the worst secondary start to 1e-6 s.
+
+    Returns
+    -------
+    Exact
+        The design's exact figures on the case.
+
+    Raises
+    ------
+    ValueError
+        If the exact simulation at the case's own start cannot finish.
+    """
     axis = problem.axis(case.axis)
     seat = axis.seat(values[axis.name], problem.mass, 1e-4)
     spine = axis.dri_limit is not None
-    kw = dict(mass=problem.mass, weight=case.weight, v0=case.v0, g=problem.g)
+    mass, weight, v0, g = problem.mass, case.weight, case.v0, problem.g
     runs = Runs(problem, values, case)
-    if not worst_timing(case):
-        r = batch.simulate(seat, case.pulse, dri=spine, **kw)
+    pulse = case.pulse
+    if not (worst_timing(case) and isinstance(pulse, pulses.Composite)):
+        r = batch.simulate(seat, pulse, mass=mass, weight=weight, v0=v0, g=g, dri=spine)
         if not bool(r.ok):
             raise ValueError(f"load case {case.name}: the exact simulation could not finish")
         return Exact(
@@ -189,7 +355,9 @@ def exact_case(problem: Sizing, values: dict, case: LoadCase, refine: bool = Tru
             dri=float(r.dri) if spine else 0.0,
         )
     figures = ("stroke", "peak_g") + (("dri",) if spine else ())
-    wc = batch.worst_case(seat, case.pulse, of=figures, refine=refine, **kw)
+    wc = batch.worst_case(
+        seat, pulse, mass=mass, of=figures, weight=weight, v0=v0, g=g, refine=refine
+    )
     top = wc["stroke"].result
     return Exact(
         peak=wc["peak_g"].value * problem.g,
@@ -205,6 +373,23 @@ def exact_case(problem: Sizing, values: dict, case: LoadCase, refine: bool = Tru
 
 
 def objective_value(problem: Sizing, values: dict, exact: list[Exact]) -> float:
+    """The problem's objective for a design from its exact figures.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem (its ``objective``).
+    values : dict
+        The design, {axis: {parameter: SI value}}.
+    exact : list of Exact
+        The design's exact figures, one per load case.
+
+    Returns
+    -------
+    float
+        The largest peak over the load cases in g for ``"peak_g"``, else the seat mass
+        (kg, :func:`seatopt.sizing.model.seat_mass`).
+    """
     if problem.objective == "peak_g":
         return max(e.peak for e in exact) / problem.g
     return seat_mass(problem, values)
@@ -216,8 +401,21 @@ FEASIBLE = 1e-9
 
 
 def violation(problem: Sizing, exact: list[Exact]) -> float:
-    """Largest relative violation of the exact constraints (0 when all hold; feasible up
-    to :data:`FEASIBLE`)."""
+    """Largest relative violation of the exact constraints.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem (its axes' limits).
+    exact : list of Exact
+        A design's exact figures, one per load case.
+
+    Returns
+    -------
+    float
+        The largest positive :func:`excess` (0 when every limit holds; the design is
+        feasible up to :data:`FEASIBLE`).
+    """
     return max(excess(problem, exact), 0.0)
 
 
@@ -258,13 +456,28 @@ def reference_run(problem: Sizing, values: dict, case: LoadCase, start: float | 
 
 class Row(NamedTuple):
     """A screened design: its exact violation (0 when feasible), objective, scaled design
-    and exact figures per load case."""
+    and exact figures per load case.
+
+    Parameters
+    ----------
+    violation : float
+        The exact violation (:func:`violation`), 0 when feasible.
+    objective : float
+        The objective (:func:`objective_value`): g or kg.
+    s : numpy.ndarray
+        The scaled design, in [0, 1] per free parameter.
+    exact : list of Exact
+        The exact figures, one per load case.
+    excess : float
+        The largest relative excess over the limits (:func:`excess`): negative, the least
+        slack, when feasible.
+    """
 
     violation: float
     objective: float
     s: np.ndarray
     exact: list[Exact]
-    excess: float = 0.0  # see excess(): negative, the least slack, when feasible
+    excess: float = 0.0
 
     @property
     def key(self) -> tuple:
@@ -279,7 +492,25 @@ class Row(NamedTuple):
 
 def exact_row(problem: Sizing, free: list[Free], s: np.ndarray, refine: bool = True):
     """The :class:`Row` of one design, or None if it cannot be simulated;
-    without ``refine``, at the best start of the dense sweep (see :func:`exact_case`)."""
+    without ``refine``, at the best start of the dense sweep (see :func:`exact_case`).
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        Its free parameters (:func:`seatopt.sizing.model.free_variables`).
+    s : numpy.ndarray
+        The scaled design.
+    refine : bool
+        Refine the worst secondary start to 1e-6 s.
+
+    Returns
+    -------
+    Row or None
+        The design's row; None where the force laws refuse the design or a run cannot
+        finish.
+    """
     values = design_values(problem, free, s)
     try:
         exact = [exact_case(problem, values, c, refine) for c in problem.load_cases]
@@ -289,20 +520,65 @@ def exact_row(problem: Sizing, free: list[Free], s: np.ndarray, refine: bool = T
 
 
 def same_start(a: float | None, b: float | None) -> bool:
+    """Whether two secondary starts are the same, to 1e-9 s.
+
+    Parameters
+    ----------
+    a, b : float or None
+        Secondary starts (s); None for a fixed start.
+
+    Returns
+    -------
+    bool
+        True if both are None, or both are given and less than 1e-9 s apart.
+    """
     return a == b or (a is not None and b is not None and abs(a - b) < 1e-9)
 
 
 def same_maximum(case: LoadCase, a: float | None, b: float | None) -> bool:
     """Whether two secondary starts of a load case are one maximum of a figure: closer than
     the worst-timing sweep's step (a sixteenth of the secondary's width), the resolution
-    at which :func:`seatopt.batch.worst_case` tells maxima apart."""
+    at which :func:`seatopt.physics.batch.worst_case` tells maxima apart.
+
+    Parameters
+    ----------
+    case : LoadCase
+        The load case (its secondary's width).
+    a, b : float or None
+        Secondary starts (s); None for a fixed start.
+
+    Returns
+    -------
+    bool
+        True if both are None, or both are given and within the sweep's step (1e-9 s for
+        a case whose start is fixed).
+    """
     if a is None or b is None:
         return a is b
-    width = case.pulse.secondaries[0].width if worst_timing(case) else 0.0
-    return abs(a - b) <= max(width / 16, 1e-9)
+    pulse = case.pulse
+    if not (worst_timing(case) and isinstance(pulse, pulses.Composite)):
+        return abs(a - b) <= 1e-9
+    return abs(a - b) <= max(pulse.secondaries[0].width / 16, 1e-9)
 
 
 def row(problem: Sizing, values: dict, s: np.ndarray, exact: list[Exact]) -> Row:
-    """The :class:`Row` of a design from its exact figures."""
+    """The :class:`Row` of a design from its exact figures.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    values : dict
+        The design, {axis: {parameter: SI value}}.
+    s : numpy.ndarray
+        The same design, scaled.
+    exact : list of Exact
+        Its exact figures, one per load case.
+
+    Returns
+    -------
+    Row
+        The design's violation, objective, excess and figures.
+    """
     over = excess(problem, exact)
     return Row(max(over, 0.0), objective_value(problem, values, exact), s, exact, over)

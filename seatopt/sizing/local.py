@@ -22,8 +22,10 @@ from .exact import (
     same_start,
     violation,
 )
+from .ipopt import CONVERGED, NARROW_ITER
 from .model import Free, Sizing, admissible, design_values, scaled
-from .nlp import CONVERGED, NARROW_ITER, NLP, Scen, cuts_differ, scenarios
+from .nlp import NLP
+from .scenario import Scen, cuts_differ, scenarios
 
 __all__ = ["from_start", "candidate", "better"]
 
@@ -45,14 +47,42 @@ def from_start(
     deadline: float = math.inf,
     cut: bool = False,
 ) -> dict | None:
-    """One start: solve, verify, exchange timings and back off until verified.  The first
-    round falls back from IPOPT's warm start to a cold continuation (see
+    """One start: solve, verify, exchange timings and back off until verified.
+
+    The first round falls back from IPOPT's warm start to a cold continuation (see
     :meth:`NLP.solve`); with ``cut`` the windows are cut at unloadings from the first
     round on (else from the first round that fails to verify on a run that unloads, see
     :func:`seatopt.sizing.exact.run_windows`).  No round starts, and IPOPT stops, past
-    ``deadline`` (a :func:`time.process_time` time, see
-    :data:`seatopt.sizing.pipeline.TIME_BUDGET_S`); the best candidate so far is kept.
-    Each round's design stays within :data:`TRUST` of the round's start."""
+    ``deadline``; the best candidate so far is kept.  Each round's design stays within
+    :data:`TRUST` of the round's start.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        The free design parameters, in the order of s.
+    s0 : ndarray
+        The start, a scaled design in [0, 1] for each free parameter.
+    exact0 : list of Exact
+        The start's exact runs, one per load case.
+    max_rounds : int
+        The most rounds of solve and verify.
+    verbose : bool
+        Whether to print a line per round.
+    deadline : float
+        A :func:`time.process_time` time past which no round starts and IPOPT stops (see
+        :data:`seatopt.sizing.pipeline.TIME_BUDGET_S`).
+    cut : bool
+        Whether to cut the runs' windows at unloadings from the first round on.
+
+    Returns
+    -------
+    dict or None
+        The best round's candidate (:func:`candidate`; under ``"near"`` a converged
+        optimum a sliver over a limit, if another round found one), or None if no round
+        ran.
+    """
     backoff: dict = {}
     extra: list = []
     scens = scenarios(problem, exact0, cut=cut)
@@ -121,8 +151,8 @@ def from_start(
             # end, which no finer mesh of the smooth model resolves: the limit is backed
             # off first.
             bottomed = any(e.bottomed or e.broke for e in exact)
-            fine = method.intervals >= 4 * problem.method.intervals
-            if not (bottomed or fine or _figures_agree(cand)):
+            finest = method.intervals >= 4 * problem.method.intervals
+            if not (bottomed or finest or _figures_agree(cand)):
                 method, changed = replace(method, intervals=2 * method.intervals), True
             elif _back_off(problem, exact, backoff):
                 continue  # keep nlp and w: only the limits move
@@ -130,8 +160,9 @@ def from_start(
             break
         scens = scenarios(problem, exact, extra, cut)
         s0, nlp, w = s, None, None
-    for _ in range(2 if problem.polish and best is not None and best["verified"] else 0):
-        best = _polished(problem, free, best, verbose)
+    if problem.polish and best is not None and best["verified"]:
+        for _ in range(2):
+            best = _polished(problem, free, best, verbose)
     if best is not None and near is not None and near is not best:
         best = {**best, "near": near}  # a round's optimum in another basin, a sliver over
     return best
@@ -160,8 +191,34 @@ def trust_edge(s: np.ndarray, s0: np.ndarray) -> bool:
     return bool(np.any(at_lo | at_hi))
 
 
-def candidate(problem: Sizing, free: list[Free], nlp, w, stats: dict) -> dict:
-    """An NLP solution with its exact runs, figures, objective, violation and verdict."""
+def candidate(problem: Sizing, free: list[Free], nlp: NLP, w: np.ndarray, stats: dict) -> dict:
+    """An NLP solution with its exact runs, figures, objective, violation and verdict.
+
+    The solution's design, clipped to its bounds and made admissible, is simulated
+    exactly on every load case at its worst secondary start; it is verified when it
+    meets every limit and agrees with the NLP's own figures (0.5 % in peak, 1 mm in
+    stroke, 1 % in DRI) on every load case.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        The free design parameters, in the order of s.
+    nlp : NLP
+        The NLP solved.
+    w : ndarray
+        Its solution.
+    stats : dict
+        IPOPT's statistics of the solve (:meth:`NLP.solve`).
+
+    Returns
+    -------
+    dict
+        ``s`` and ``values`` (the design), ``exact`` (its runs), ``stats``, ``nlp``,
+        ``w``, the NLP's figures ``nlp_stroke`` (m), ``nlp_peak`` (m/s²) and
+        ``nlp_cases``, the exact ``objective`` and ``violation``, and ``verified``.
+    """
     values = admissible(problem, design_values(problem, free, np.clip(w[: len(free)], 0, 1)))
     s = scaled(free, values)
     exact = [exact_case(problem, values, c) for c in problem.load_cases]
@@ -219,8 +276,8 @@ def _horizon_short(scens: list[Scen], exact: list[Exact]) -> bool:
     of its transcription (the others end where the next starts)."""
     for sc in scens:
         w = _window_of(sc, exact, _CUT_MOVE)  # a cut moves with the design
-        last = w is not None and math.isinf(w.t_next)
-        if last and w.t_top > sc.t0 + 0.9 * (sc.t_end - sc.t0):
+        last = w is not None and math.isinf(w.t_next)  # the run's last window
+        if w is not None and last and w.t_top > sc.t0 + 0.9 * (sc.t_end - sc.t0):
             return True
     return False
 
@@ -257,8 +314,22 @@ def _windows_moved(scens: list[Scen], exact: list[Exact], starts: list[float]) -
 _CUT_MOVE = 1e-3
 
 
-def better(a, b) -> bool:
-    """Verified first, then what IPOPT solved, then feasible, then the lower objective."""
+def better(a: dict, b: dict) -> bool:
+    """Whether candidate ``a`` is better than ``b``.
+
+    Verified first, then what IPOPT solved, then feasible, then the lower violation, and
+    at no violation the lower objective.
+
+    Parameters
+    ----------
+    a, b : dict
+        Candidates (:func:`candidate`, or :func:`seatopt.sizing.certify.unsolved`).
+
+    Returns
+    -------
+    bool
+        True if ``a`` ranks above ``b``.
+    """
 
     def key(c):
         converged = c["stats"]["return_status"] in CONVERGED

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.optimize import OptimizeResult
@@ -14,7 +15,7 @@ from scipy.optimize import OptimizeResult
 from ..physics import pulses, seats
 from ..physics.backend import is_symbolic
 from ..physics.family import StrengthFamily
-from .transcribe import Collocation
+from .transcribe import Collocation, Method
 
 __all__ = [
     "Var",
@@ -38,7 +39,19 @@ G0 = 9.80665
 
 @dataclass(frozen=True)
 class Var:
-    """A design variable: a value in [lo, hi] (SI), optionally with an initial guess."""
+    """A design variable: a value in [lo, hi] (SI), optionally with an initial guess.
+
+    Parameters
+    ----------
+    lo : float
+        Least value, in the parameter's SI unit (N, Hz or m); finite.
+    hi : float
+        Greatest value, same unit; finite and above ``lo``.
+    initial : float, optional
+        An initial guess (a problem file's ``initial``), kept with the problem; the
+        solver does not read it: it starts from its screen of the whole box, or from
+        :func:`seatopt.sizing.solve`'s ``start``.
+    """
 
     lo: float
     hi: float
@@ -62,9 +75,36 @@ FAMILIES: dict[str, tuple[str, ...]] = {
 class Axis:
     """One axis of the seat: its family and parameters (floats fixed, :class:`Var` free).
 
-    ``stroke_limit`` is the space available (m), ``peak_limit`` the occupant tolerance
-    (m/s², or None), ``dri_limit`` a limit on the Dynamic Response Index (or None).
-    ``plateau`` defaults to the strength, ``break_stroke`` to never.
+    Parameters
+    ----------
+    name : str
+        The axis's name, by which load cases refer to it.
+    law : str
+        The force-law family, a key of :data:`FAMILIES`.
+    params : dict of str to float or Var
+        The family's designable parameters (SI: N, Hz, m): a float fixes one, a
+        :class:`Var` leaves it free.  ``plateau`` defaults to the strength,
+        ``break_stroke`` to never (an unbreakable link), a crushable ``stroke`` to the
+        stroke limit.
+    stroke_limit : float
+        Space available to the seat's distortion, slack included (m).
+    peak_limit : float, optional
+        Occupant tolerance: the largest deceleration allowed (m/s²); None for no limit.
+    dri_limit : float, optional
+        Limit on the Dynamic Response Index (:mod:`seatopt.physics.dri`) of a vertical
+        axis; None for no limit (and no spine model in the simulations).
+    family : StrengthFamily, optional
+        For an elastic–plastic seat, the strength as a function of the natural frequency
+        (tested variants); the strength is then no parameter of its own.
+    hardening : float
+        Post-elastic hardening slope h of an elastic–plastic seat (N/m), below its
+        stiffness.
+    stiffness : float
+        Stiffness of a crushable absorber's elastic onset and of its bottoming (N/m).
+    slack : float
+        Gap before the occupant reaches the seat structure (m, Fig. 28).
+    damping_ratio : float
+        Viscous damping ratio ζ of the initial stiffness, c = 2ζ√(k m) (dimensionless).
     """
 
     name: str
@@ -99,7 +139,28 @@ class Axis:
             )
 
     def seat(self, values: dict, mass: float, eps) -> seats.ForceLaw:
-        """The force law for parameter ``values`` (floats or SX); smoothing ε·x_d."""
+        """The force law of this axis for a set of parameter values.
+
+        The stiffness follows the natural frequency f_n and the occupant mass m as
+        k = (2π f_n)² m; an elastic–plastic plateau within 1e-7 (relative) above the
+        strength is the strength itself (an NLP's answer on that bound, to tolerance).
+
+        Parameters
+        ----------
+        values : dict
+            Every parameter of the family by name (SI; floats, or CasADi SX expressions
+            for the NLP), see :data:`FAMILIES`.
+        mass : float
+            Occupant mass m (kg).
+        eps : float
+            Relative smoothing: each kink is rounded over ε times the seat's elastic
+            distortion x_d (0.01·ε m for an elastic seat, which has none).
+
+        Returns
+        -------
+        seatopt.physics.seats.ForceLaw
+            The seat's force law.
+        """
         common = dict(slack=self.slack, damping_ratio=self.damping_ratio)
         v = values
         if self.law == "elastic":
@@ -142,8 +203,25 @@ class Axis:
 
 @dataclass(frozen=True)
 class LoadCase:
-    """A pulse met on one axis; ``worst`` makes the secondary pulse's start a free
-    parameter of the pulse family, at its worst for the design."""
+    """A pulse met on one axis.
+
+    Parameters
+    ----------
+    name : str
+        The load case's name, for reports and messages.
+    axis : str
+        Name of the :class:`Axis` the pulse loads.
+    pulse : seatopt.physics.pulses.Pulse
+        The floor's deceleration pulse.
+    worst : bool
+        Whether the secondary pulses of a composite pulse may start anywhere in their
+        windows: the case is then judged at the start worst for the design.
+    weight : bool
+        Add the occupant's weight (a 1 g preload, vertical axes): the run starts from
+        static equilibrium on the seat.
+    v0 : float
+        Initial distortion rate (m/s), e.g. a velocity step ΔV.
+    """
 
     name: str
     axis: str
@@ -161,6 +239,18 @@ class MassModel:
     axis's strength (crush force, preload) and the capacity its energy absorbed beyond the
     elastic limit up to breaking, bottoming or, for a seat that does neither, the stroke
     limit (:func:`axis_mass`).
+
+    Parameters
+    ----------
+    base : float
+        Mass of the seat's frame (kg), counted once.
+    per_strength : float
+        Mass per unit strength F of each axis (kg/N).
+    sea : float
+        Specific energy absorption of the absorber material (J/kg); infinite prices no
+        absorber.
+    per_stiffness : float
+        Mass per unit stiffness k of each axis (kg per N/m).
     """
 
     base: float = 0.0
@@ -175,7 +265,21 @@ class MassModel:
         return any(t != 0 for t in terms) or not math.isinf(self.sea)
 
     def axis_mass(self, seat: seats.ForceLaw, capacity):
-        """The mass one axis adds to the base."""
+        """The mass one axis adds to the base: per_strength·F + capacity/SEA + per_stiffness·k.
+
+        Parameters
+        ----------
+        seat : seatopt.physics.seats.ForceLaw
+            The axis's force law; F is its strength, crush force or preload (0 if it has
+            none), k its stiffness.
+        capacity : float or casadi.SX
+            Energy the absorber takes beyond its elastic limit (J).
+
+        Returns
+        -------
+        float or casadi.SX
+            The axis's mass (kg).
+        """
         strength = getattr(seat, "strength", None)
         if strength is None:
             strength = getattr(seat, "crush_force", getattr(seat, "preload", 0.0))
@@ -185,18 +289,58 @@ class MassModel:
 
 @dataclass(frozen=True)
 class Sizing:
-    """A sizing problem: axes, load cases, occupant and objective."""
+    """A sizing problem: axes, load cases, occupant and objective.
+
+    Parameters
+    ----------
+    axes : tuple of Axis
+        The seat's axes, each with its own parameters and limits.
+    load_cases : tuple of LoadCase
+        The pulses the seat must meet; each names one of the axes.
+    mass : float
+        Occupant mass (kg; default 200 lb, the report's passenger).
+    objective : str
+        What to minimise: ``"peak_g"``, the largest occupant deceleration over the load
+        cases (in g), or ``"mass"``, the seat mass of ``mass_model`` (kg).
+    mass_model : MassModel
+        The seat mass as a function of the design.
+    method : Collocation or MultipleShooting
+        The NLP's transcription of the equations of motion
+        (:mod:`seatopt.sizing.transcribe`).
+    g : float
+        Value of g (m/s²) for the weight and for decelerations in g.
+    polish : bool
+        Whether to finish a verified answer with warm NLP solves on a mesh whose knots sit
+        at the answer's kinks.
+    """
 
     axes: tuple[Axis, ...]
     load_cases: tuple[LoadCase, ...]
     mass: float = 90.718474
     objective: str = "peak_g"
     mass_model: MassModel = field(default_factory=MassModel)
-    method: object = field(default_factory=lambda: Collocation(intervals=60))
+    method: Method = field(default_factory=lambda: Collocation(intervals=60))
     g: float = G0
     polish: bool = False  # one more round with the mesh's knots at the answer's kinks
 
     def axis(self, name: str) -> Axis:
+        """The axis called ``name``.
+
+        Parameters
+        ----------
+        name : str
+            An axis's name, as a load case gives it.
+
+        Returns
+        -------
+        Axis
+            The first of the problem's axes by that name.
+
+        Raises
+        ------
+        ValueError
+            If no axis has that name.
+        """
         for a in self.axes:
             if a.name == name:
                 return a
@@ -212,24 +356,83 @@ class SizingResult(OptimizeResult):
     ``verified``, ``active`` (active constraints with multipliers), ``solve_time_s``.
     """
 
+    if TYPE_CHECKING:
+        # scipy-stubs type OptimizeResult as a read-only Mapping with no constructor; at
+        # run time it is a dict, built from its fields as keywords.
+        def __init__(self, **fields: object) -> None: ...
+
 
 @dataclass
 class Free:
+    """A free design parameter and its place in the scaled design vector s ∈ [0, 1]ⁿ.
+
+    Parameters
+    ----------
+    axis : str
+        Name of the axis the parameter belongs to.
+    name : str
+        The parameter's name (a key of :data:`FAMILIES` for the axis's law).
+    var : Var
+        Its bounds: s = 0 is ``var.lo``, s = 1 ``var.hi``.
+    """
+
     axis: str
     name: str
     var: Var
 
     def value(self, s):
+        """The parameter's SI value at scaled coordinate ``s``: lo + (hi − lo)·s.
+
+        Parameters
+        ----------
+        s : float or casadi.SX
+            The scaled coordinate, 0 at the lower bound and 1 at the upper.
+
+        Returns
+        -------
+        float or casadi.SX
+            The value in the parameter's SI unit.
+        """
         return self.var.lo + (self.var.hi - self.var.lo) * s
 
 
 def free_variables(problem: Sizing) -> list[Free]:
+    """The free parameters of a problem, in the order of the scaled design vector.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+
+    Returns
+    -------
+    list of Free
+        One entry per :class:`Var` parameter, axis by axis in the problem's order and,
+        within an axis, in the order of its ``params``.
+    """
     return [
         Free(a.name, k, v) for a in problem.axes for k, v in a.params.items() if isinstance(v, Var)
     ]
 
 
 def design_values(problem: Sizing, free: list[Free], s) -> dict[str, dict]:
+    """The design of scaled vector ``s``: every axis's parameters, fixed and free.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        Its free parameters (:func:`free_variables`).
+    s : sequence of float or casadi.SX
+        The scaled design, one coordinate in [0, 1] per free parameter.
+
+    Returns
+    -------
+    dict
+        {axis: {parameter: SI value}}, the fixed parameters as given and the free ones
+        mapped from ``s`` (:meth:`Free.value`).
+    """
     out = {
         a.name: {k: v for k, v in a.params.items() if not isinstance(v, Var)} for a in problem.axes
     }
@@ -259,7 +462,21 @@ def admissible(problem: Sizing, values: dict[str, dict]) -> dict[str, dict]:
 
 
 def scaled(free: list[Free], design: dict) -> np.ndarray:
-    """The scaled design vector of a design dict (SI values), clipped to the box."""
+    """The scaled design vector of a design dict (SI values), clipped to the box.
+
+    Parameters
+    ----------
+    free : list of Free
+        The problem's free parameters (:func:`free_variables`).
+    design : dict
+        {axis: {parameter: SI value}}; a free parameter missing from it takes the middle
+        of its bounds, and parameters that are not free are ignored.
+
+    Returns
+    -------
+    numpy.ndarray
+        The scaled design s, one coordinate in [0, 1] per free parameter.
+    """
     s = []
     for f in free:
         value = design.get(f.axis, {}).get(f.name)
@@ -268,7 +485,20 @@ def scaled(free: list[Free], design: dict) -> np.ndarray:
 
 
 def seat_mass(problem: Sizing, values: dict):
-    """The mass model's seat mass (floats or CasADi expressions)."""
+    """The mass model's seat mass: the base plus every axis's :func:`axis_mass`.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem, whose ``mass_model`` prices the seat.
+    values : dict
+        {axis: {parameter: value}} for every axis (SI floats or CasADi expressions).
+
+    Returns
+    -------
+    float or casadi.SX
+        The seat mass (kg).
+    """
     return problem.mass_model.base + sum(
         axis_mass(problem, a, values[a.name]) for a in problem.axes
     )
@@ -282,6 +512,20 @@ def axis_mass(problem: Sizing, axis: Axis, values: dict):
     stroke limit (the seat strokes until it meets the structure in front, so all of that
     capacity is material the seat carries); the bottoming stroke of a crushable absorber;
     none for an elastic or duplex seat.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem (its occupant mass and mass model).
+    axis : Axis
+        The axis priced.
+    values : dict
+        The axis's parameters by name (SI floats or CasADi expressions).
+
+    Returns
+    -------
+    float or casadi.SX
+        The mass the axis adds to the base (kg).
     """
     seat = axis.seat(values, problem.mass, 1e-4)
     capacity = 0.0

@@ -59,11 +59,16 @@ def solve(
     progress: Callable[[str], None] | None = None,
     time_budget: float = TIME_BUDGET_S,
 ) -> SizingResult:
-    """Size the seat (see the module docstring).
+    """Size the seat: the design that minimises the objective within every limit.
+
+    The stages are those of :mod:`seatopt.sizing.pipeline`; a problem whose load cases
+    load several axes is solved axis by axis and the answers combined.
 
     Parameters
     ----------
     problem : Sizing
+        The problem: axes with their free parameters and limits, load cases, occupant
+        and objective.
     starts : int
         Local solves: from at most this many basins (the ``start`` design, if given,
         being the first).  With ``start`` and ``starts=1`` the screen is skipped: one local
@@ -84,6 +89,32 @@ def solve(
     Returns
     -------
     SizingResult
+        The answer and how far it is proved: ``status`` (``optimal``, ``local``,
+        ``infeasible``, ``unverified`` or ``failed``), ``objective`` {name, value, unit},
+        ``design`` {axis: {parameter: SI value}}, the exact figures per load case,
+        ``verified`` (whether the exact simulation at the worst secondary start confirms
+        every limit) and the active constraints with their multipliers.
+
+    Examples
+    --------
+    The least strength of a 15 Hz elastic–plastic seat that stops the occupant (200 lb)
+    within 0.3 m of a 20 g, 100 ms half-sine; the peak is the strength over the mass:
+
+    >>> from seatopt import pulses
+    >>> from seatopt.sizing import Axis, LoadCase, Sizing, Var, solve
+    >>> seat = Axis(
+    ...     "forward",
+    ...     "elastic-plastic",
+    ...     {"strength": Var(2000.0, 40000.0), "natural_frequency": 15.0},
+    ...     stroke_limit=0.3,
+    ... )
+    >>> crash = LoadCase("crash", "forward", pulses.half_sine("20 g", "100 ms"))
+    >>> result = solve(Sizing(axes=(seat,), load_cases=(crash,)))
+    >>> result.status, result.verified
+    ('optimal', True)
+    >>> strength = result.design["forward"]["strength"]
+    >>> print(f"{strength / 1000:.1f} kN, peak {result.objective['value']:.1f} g")
+    10.2 kN, peak 11.5 g
     """
     t_start = time.perf_counter()
     if len({c.axis for c in problem.load_cases}) > 1:
@@ -125,8 +156,8 @@ def solve(
     if exact is not None and (
         best is None or not best["verified"] or exact.objective < best["objective"] * (1 - MARGIN)
     ):
-        why = "the best descended design, exact at the worst start: no local solve beat it"
-        best = unsolved(problem, free, exact, why)
+        said = "the best descended design, exact at the worst start: no local solve beat it"
+        best = unsolved(problem, free, exact, said)
         best["verified"] = True
     if rows and (best is None or best["violation"] > FEASIBLE):
         closest = exact_row(problem, free, rows[0].s)  # the least violating design found

@@ -37,7 +37,21 @@ _SEED = 20_261_218
 
 def sample(n_free: int, size: int) -> np.ndarray:
     """``size`` scrambled Sobol points of [0, 1]^n (rounded up to a power of two), the
-    centre and the 2^n corners."""
+    centre and the 2^n corners (for n ≤ 6).
+
+    Parameters
+    ----------
+    n_free : int
+        Dimension n of the scaled box, the number of free parameters.
+    size : int
+        Sobol points wanted; the sample holds the next power of two (at least 2).
+
+    Returns
+    -------
+    numpy.ndarray
+        The scaled designs, one per row: the centre, the corners, then the Sobol points
+        (seeded, so one problem always screens the same designs).
+    """
     m = max(1, math.ceil(math.log2(max(size, 2))))
     points = qmc.Sobol(d=n_free, scramble=True, seed=_SEED).random_base2(m)
     corners = (
@@ -68,7 +82,23 @@ def _size(problem: Sizing, n_free: int) -> int:
 
 def screen(problem: Sizing, free: list[Free], size: int | None = None) -> list[Row]:
     """Every design of the sample, simulated exactly and ranked (feasible first by
-    objective, then by violation)."""
+    objective, then by violation).
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        Its free parameters (:func:`seatopt.sizing.model.free_variables`).
+    size : int, optional
+        Sobol points of the sample; by default 256 per free parameter, fewer where a
+        design costs many runs (:data:`RUN_BUDGET`), at least 64.
+
+    Returns
+    -------
+    list of Row
+        The designs that could be simulated, ranked by :attr:`Row.key`.
+    """
     rows = evaluate(problem, free, sample(len(free), size or _size(problem, len(free))))
     rows.sort(key=lambda r: r.key)
     return rows
@@ -77,7 +107,22 @@ def screen(problem: Sizing, free: list[Free], size: int | None = None) -> list[R
 def evaluate(problem: Sizing, free: list[Free], points: np.ndarray) -> list[Row]:
     """The rows of the scaled designs ``points`` (one batch call per load case, the worst
     start by the screen's sweep), in their order; designs the force laws refuse (a break
-    stroke inside the elastic range, a plateau above the strength) are left out."""
+    stroke inside the elastic range, a plateau above the strength) are left out.
+
+    Parameters
+    ----------
+    problem : Sizing
+        The sizing problem.
+    free : list of Free
+        Its free parameters (:func:`seatopt.sizing.model.free_variables`).
+    points : numpy.ndarray
+        Scaled designs, one per row.
+
+    Returns
+    -------
+    list of Row
+        The rows of the designs that could be simulated on every load case.
+    """
     designs, kept = [], []
     for s in points:
         values = design_values(problem, free, s)
@@ -92,9 +137,9 @@ def evaluate(problem: Sizing, free: list[Free], points: np.ndarray) -> list[Row]
     per_case = [_case_figures(problem, case, designs) for case in problem.load_cases]
     rows = []
     for d, (values, _) in enumerate(designs):
-        exact = [figs[d] for figs in per_case]
-        if any(e is None for e in exact):
-            continue
+        exact = [e for figs in per_case if (e := figs[d]) is not None]
+        if len(exact) < len(per_case):
+            continue  # a load case's run could not finish
         rows.append(row(problem, values, kept[d], exact))
     return rows
 

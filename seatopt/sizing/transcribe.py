@@ -19,7 +19,7 @@ distortions by ``x_scale`` (the stroke limit), rates by ``v_scale`` (the pulse's
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from functools import cache
 
@@ -31,14 +31,33 @@ from ..physics.dri import OMEGA, ZETA
 from ..physics.pulses import Pulse
 from ..physics.seats import ForceLaw
 
-__all__ = ["Collocation", "MultipleShooting", "Scenario", "TrajectoryNLP", "transcribe", "mesh"]
+__all__ = [
+    "Collocation",
+    "MultipleShooting",
+    "Method",
+    "Scenario",
+    "TrajectoryNLP",
+    "transcribe",
+    "mesh",
+    "enough_intervals",
+    "KINK_ROOM",
+]
 
 SMOOTH = Smooth()
 
 
 @dataclass(frozen=True)
 class Collocation:
-    """Direct collocation on ``intervals`` mesh intervals, ``degree`` Radau points each."""
+    """Direct collocation on ``intervals`` mesh intervals, ``degree`` Radau points each.
+
+    Parameters
+    ----------
+    intervals : int
+        Mesh intervals of a window (at least; :func:`mesh` adds some for many pulse
+        corners).
+    degree : int
+        Legendre–Gauss–Radau collocation points per interval, the last at its end.
+    """
 
     intervals: int = 120
     degree: int = 3
@@ -46,10 +65,23 @@ class Collocation:
 
 @dataclass(frozen=True)
 class MultipleShooting:
-    """Multiple shooting: one RK4 integrator of ``substeps`` steps per mesh interval."""
+    """Multiple shooting: one RK4 integrator of ``substeps`` steps per mesh interval.
+
+    Parameters
+    ----------
+    intervals : int
+        Mesh intervals of a window (at least; :func:`mesh` adds some for many pulse
+        corners).
+    substeps : int
+        RK4 steps per interval.
+    """
 
     intervals: int = 120
     substeps: int = 4
+
+
+Method = Collocation | MultipleShooting
+"""A transcription strategy."""
 
 
 @dataclass(frozen=True)
@@ -68,6 +100,41 @@ class Scenario:
     far fixed at ``x_max``: the seat then reloads along its unloading line and yields
     again on the backbone beyond x_max, which is exact up to the window's largest
     distortion (after it, a new unloading would need the memory to grow).
+
+    Parameters
+    ----------
+    pulse : Pulse
+        The seat's deceleration a(t), m/s².
+    mass : float
+        Occupant mass m, kg.
+    weight : bool
+        Whether the occupant's weight m·g acts along the axis.
+    t_end : float
+        End of the window, s.
+    x_scale : float
+        Scale of the distortions in the NLP (the stroke limit), m.
+    v_scale : float
+        Scale of the rates in the NLP (the pulse's ΔV), m/s.
+    g : float
+        Standard gravity, m/s².
+    memory : bool
+        Whether a hysteretic seat carries its largest distortion x_m as a state.
+    v0 : float
+        Occupant velocity relative to the seat at t0 (without ``z0``), m/s.
+    knots : tuple of float
+        Times (s) the mesh keeps as nodes (the exact run's kinks).
+    t0 : float
+        Start of the window, s.
+    x0 : float or None
+        Distortion at t0, m; None: the slack, statically loaded by the weight if on.
+    x_max : float, casadi.SX or None
+        The largest distortion so far, held fixed in a memoryless window, m; None for
+        none yet.
+    dri : bool
+        Whether to carry the spine model's (δ, δ′) and output the DRI
+        (:mod:`seatopt.physics.dri`).
+    z0 : casadi.SX or None
+        The whole scaled initial state, overriding ``x0`` and ``v0``.
     """
 
     pulse: Pulse
@@ -82,43 +149,94 @@ class Scenario:
     knots: tuple[float, ...] = ()
     t0: float = 0.0
     x0: float | None = None
-    x_max: float | None = None
-    dri: bool = False  # carry the spine model's (δ, δ′) and output DRI (seatopt.physics.dri)
-    z0: object = None  # the whole scaled initial state (SX column), overriding x0 and v0
+    x_max: float | ca.SX | None = None
+    dri: bool = False
+    z0: ca.SX | None = None
 
 
 @dataclass
 class TrajectoryNLP:
-    """The transcribed trajectory: MX variables, bounds, defects and constrained outputs."""
+    """The transcribed trajectory: MX variables, bounds, defects and constrained outputs.
+
+    Parameters
+    ----------
+    w : casadi.MX
+        The trajectory's decision variables (scaled states).
+    lbw, ubw : ndarray
+        Their bounds (unbounded).
+    defects : casadi.MX
+        The defect constraints, zero on a trajectory of the model.
+    decel : casadi.MX
+        Occupant deceleration F/m (m/s²) at every evaluation point.
+    stroke : casadi.MX
+        Distortion x (m) at every evaluation point.
+    times : ndarray
+        The evaluation points' times, s.
+    nodes : ndarray
+        Mesh node times, s.
+    node_x : casadi.MX
+        Distortion at the nodes (m), for warm starts and plots.
+    guess : callable
+        (t, x, v[, spine (t, δ, δ′)]) samples (SI) -> initial values of ``w``.
+    z_end : casadi.MX
+        The scaled state at t_end, for a window that continues from it.
+    inputs : tuple of casadi.MX
+        What the intervals are given: initial state, interval lengths, pulse, θ.
+    settle : callable
+        (z0, lengths, pulse, θ, w0) -> ``w`` satisfying the defects, solved interval by
+        interval from the guess w0 (numbers in and out, see :func:`_settler`).
+    dri : casadi.MX or None
+        ω²δ/g, the DRI, at every evaluation point (collocation) or node (shooting), if
+        the scenario carries the spine model.
+    """
 
     w: ca.MX
     lbw: np.ndarray
     ubw: np.ndarray
     defects: ca.MX
-    decel: ca.MX  # occupant deceleration F/m (m/s²) at every evaluation point
-    stroke: ca.MX  # distortion x (m) at every evaluation point
-    times: np.ndarray  # the evaluation points' times
-    nodes: np.ndarray  # mesh node times
-    node_x: ca.MX  # distortion at the nodes (m), for warm starts and plots
-    guess: Callable[..., np.ndarray]  # (t, x, v[, spine δ]) samples -> w0
-    z_end: ca.MX  # the scaled state at t_end, for a window that continues from it
-    dri: ca.MX | None = None  # ω²δ/g at every evaluation point, if the scenario asks
-    # What the intervals are given (MX: initial state, lengths, pulse, θ), and the
-    # interval-by-interval solve of the defects from them (see _settler).
-    inputs: tuple = ()
-    settle: Callable[..., np.ndarray] | None = None
+    decel: ca.MX
+    stroke: ca.MX
+    times: np.ndarray
+    nodes: np.ndarray
+    node_x: ca.MX
+    guess: Callable[..., np.ndarray]
+    z_end: ca.MX
+    inputs: tuple
+    settle: Callable[..., np.ndarray]
+    dri: ca.MX | None = None
 
 
 KINK_ROOM = 4  # force-law kinks a mesh keeps nodes for beside the pulse's corners
 
 
 def enough_intervals(intervals: int, corners: int) -> int:
-    """The intervals :func:`mesh` lays: ``intervals``, or more where ``corners`` pulse
-    corners and :data:`KINK_ROOM` kinks would not all be nodes of half the intervals."""
+    """The intervals :func:`mesh` lays on a window.
+
+    ``intervals``, or more where ``corners`` pulse corners and :data:`KINK_ROOM` kinks
+    would not all be nodes of half the intervals.
+
+    Parameters
+    ----------
+    intervals : int
+        The transcription's intervals.
+    corners : int
+        The pulse's corners inside the window.
+
+    Returns
+    -------
+    int
+        The mesh intervals.
+    """
     return max(intervals, 2 * (corners + 1 + KINK_ROOM))
 
 
-def mesh(pulse: Pulse, t_end: float, intervals: int, knots=(), t0: float = 0.0) -> np.ndarray:
+def mesh(
+    pulse: Pulse,
+    t_end: float,
+    intervals: int,
+    knots: Iterable[float] = (),
+    t0: float = 0.0,
+) -> np.ndarray:
     """At least ``intervals`` mesh intervals on [t0, t_end], with every pulse corner and
     every extra knot a node.
 
@@ -131,6 +249,25 @@ def mesh(pulse: Pulse, t_end: float, intervals: int, knots=(), t0: float = 0.0) 
     get one interval each and the rest by largest remainder in proportion to their
     length, so every interval is shorter than t_end/(N − K).  Knots closer than a
     thousandth of t_end/N to a kept one are merged; extra knots beyond N/2 are dropped.
+
+    Parameters
+    ----------
+    pulse : Pulse
+        The pulse, whose corners (:meth:`~seatopt.physics.pulses.Pulse.corners`) become
+        nodes.
+    t_end : float
+        End of the window, s.
+    intervals : int
+        The least number of intervals N.
+    knots : iterable of float
+        Extra node times (s); those outside (t0, t_end) are ignored.
+    t0 : float
+        Start of the window, s.
+
+    Returns
+    -------
+    ndarray
+        The node times, s, increasing from t0 to t_end.
     """
     span = t_end - t0
     corners = [c for c in pulse.corners() if t0 < c < t_end]
@@ -208,7 +345,13 @@ def _theta(theta):
     return theta
 
 
-def transcribe(seat: ForceLaw, sc: Scenario, method=None, theta=None, span=None) -> TrajectoryNLP:
+def transcribe(
+    seat: ForceLaw,
+    sc: Scenario,
+    method: Method | None = None,
+    theta: tuple[ca.SX, ca.MX] | None = None,
+    span: tuple[ca.MX | float, ca.MX | float] | None = None,
+) -> TrajectoryNLP:
     """Transcribe the trajectory of ``seat`` in ``sc``.
 
     The seat's parameters may be CasADi SX expressions of the symbols ``theta[0]`` (an SX
@@ -221,6 +364,25 @@ def transcribe(seat: ForceLaw, sc: Scenario, method=None, theta=None, span=None)
     ``span``, MX expressions (t0, t_end), makes the window's ends move with the solution:
     the mesh laid on [sc.t0, sc.t_end] is stretched onto them, and the pulse is then
     evaluated symbolically at the moving points.
+
+    Parameters
+    ----------
+    seat : ForceLaw
+        The seat's force law, numeric or with SX parameters.
+    sc : Scenario
+        The trajectory's pulse, occupant, window and scales.
+    method : Collocation, MultipleShooting or None
+        The transcription; None for ``Collocation()``.
+    theta : (casadi.SX, casadi.MX) or None
+        The seat's free symbols and the NLP's arguments in their place; None for a
+        numeric seat.
+    span : (casadi.MX or float, casadi.MX or float) or None
+        The window's moving ends (s), or None for the fixed [sc.t0, sc.t_end].
+
+    Returns
+    -------
+    TrajectoryNLP
+        The trajectory's variables, defects and outputs.
     """
     method = Collocation() if method is None else method
     nodes = mesh(sc.pulse, sc.t_end, method.intervals, sc.knots, sc.t0)
@@ -373,7 +535,8 @@ def _settler(step: ca.Function, nz: int, n: int):
     iterations.  From the settled trajectory only the limits can be off.
     """
     col = step.size1_in(1)
-    sweep = []  # built on first use: a transcription used outside the solver need not
+    # built on first use: a transcription used outside the solver need not
+    sweep: list[ca.Function] = []
 
     def settle(z0, hs, acc, theta, w0: np.ndarray) -> np.ndarray:
         if not sweep:

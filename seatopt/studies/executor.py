@@ -9,9 +9,9 @@ Pareto front, a parameter grid) and keeps what it has:
   distributed cluster (``dask="tcp://host:8786"``).  The sweep's code path is the same.
 - :class:`Progress` draws a progress bar with the rate and an estimated time to go on
   stderr for every sweep that lasts more than a couple of seconds.
-- :class:`Checkpoint` appends one JSON line per finished point (flushed and fsynced), so
-  that Ctrl-C or a crash loses at most the points being computed; ``resume=True`` skips the
-  points it holds.
+- :class:`~seatopt.studies.checkpoint.Checkpoint` (re-exported here) appends one JSON
+  line per finished point (flushed and fsynced), so that Ctrl-C or a crash loses at most
+  the points being computed; ``resume=True`` skips the points it holds.
 - results are written with :func:`seatopt.files.write_atomic`, so an interrupted run
   leaves either the old file or the new one.
 
@@ -36,10 +36,9 @@ import time
 import traceback
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, TextIO
 
-from ..files import write_atomic
+from .checkpoint import Checkpoint, CheckpointError
 
 __all__ = [
     "Progress",
@@ -48,6 +47,7 @@ __all__ = [
     "Executor",
     "SweepResult",
     "sweep",
+    "error_text",
     "MAX_WORKERS",
 ]
 
@@ -114,10 +114,17 @@ class Progress:
 
     @property
     def stream(self) -> TextIO:
+        """Where the bar is drawn: the ``stream`` given, else the current ``sys.stderr``."""
         return self._stream if self._stream is not None else sys.stderr
 
     def update(self, n: int = 1) -> None:
-        """Count ``n`` more points done, and redraw if it is time to."""
+        """Count more points done, and redraw if it is time to.
+
+        Parameters
+        ----------
+        n : int
+            Points finished since the last update.
+        """
         self.done += n
         now = time.monotonic()
         if now - self._t0 < self.min_seconds or self._closed:
@@ -156,7 +163,19 @@ class Progress:
         self.close()
 
     def line(self, now: float | None = None) -> str:
-        """The progress text: label, bar, done/total, percentage, rate and ETA."""
+        """The progress text as it is drawn.
+
+        Parameters
+        ----------
+        now : float, optional
+            The time of :func:`time.monotonic` to measure the rate at (s); default now.
+
+        Returns
+        -------
+        str
+            Label, bar, done/total, percentage, rate (points/s), the estimated time to go
+            (``m:ss``) and the note, if any.
+        """
         now = time.monotonic() if now is None else now
         elapsed = max(now - self._t0, 1e-9)
         rate = self.done / elapsed
@@ -183,129 +202,6 @@ class Progress:
     def _is_tty(self) -> bool:
         isatty = getattr(self.stream, "isatty", None)
         return bool(isatty and isatty())
-
-
-# --------------------------------------------------------------------------- checkpoints
-
-
-class CheckpointError(ValueError):
-    """A checkpoint file that cannot be read; the message names the file and the line."""
-
-
-class Checkpoint:
-    """A JSON-lines file of finished points: ``{"key": ..., "result": ...}`` per line.
-
-    Each :meth:`add` appends one line and flushes and fsyncs it, so after a crash or Ctrl-C
-    the file holds every point that finished.  A crash in the middle of a write can leave
-    the last line torn: :meth:`load` ignores it (and cuts it off, so that the next line
-    appended starts clean).  Any other unreadable line is an error.
-
-    With a ``study`` (:func:`seatopt.provenance.study`: version, problem content, options)
-    the file's first line records it, and :meth:`load` refuses a file written for another
-    study, naming what differs: a resume then never mixes two problems' points.
-
-    Parameters
-    ----------
-    path : str or path-like
-        The file (created on the first :meth:`add`; its folder must exist).
-    study : dict, optional
-        The study the points belong to (JSON values).
-    """
-
-    def __init__(self, path: str | os.PathLike, study: dict | None = None):
-        self.path = Path(path)
-        self.study = None if study is None else json.loads(json.dumps(study))
-        self._repaired = False
-
-    def load(self) -> dict[str, object]:
-        """Every point saved so far: key → result (the last line wins for a repeated key)."""
-        self._repair()
-        if not self.path.exists():
-            return {}
-        out: dict[str, object] = {}
-        with self.path.open(encoding="utf-8") as f:
-            for number, text in enumerate(f, start=1):
-                if number == 1 and self._is_header(text):
-                    continue
-                key, result = self._parse(text, number)
-                out[key] = result
-        return out
-
-    def _is_header(self, text: str) -> bool:
-        """Whether ``text`` (the first line) is a study record; refuses another study's."""
-        try:
-            saved = json.loads(text).get("study")
-        except (ValueError, AttributeError):
-            saved = None
-        if saved is None:
-            if self.study is not None:
-                raise CheckpointError(
-                    f"{self.path}: records no study, so it may hold another problem's "
-                    "points; run without --resume to start afresh"
-                )
-            return False
-        if self.study is not None:
-            from ..provenance import study_differences
-
-            differ = study_differences(saved, self.study)
-            if differ:
-                raise CheckpointError(
-                    f"{self.path}: written for another study: {'; '.join(differ)}; run "
-                    "without --resume to start afresh, or give another --out"
-                )
-        return True
-
-    def _header(self) -> bytes:
-        if self.study is None:
-            return b""
-        return (json.dumps({"study": self.study}) + "\n").encode("utf-8")
-
-    def add(self, key: str, result: Any) -> None:
-        """Append one finished point (``result`` must be JSON-serialisable)."""
-        if not isinstance(key, str):
-            raise TypeError(f"checkpoint {self.path}: keys are strings, got {key!r}")
-        self._repair()
-        try:
-            text = json.dumps({"key": key, "result": result}, allow_nan=True)
-        except (TypeError, ValueError) as exc:
-            raise TypeError(
-                f"checkpoint {self.path}: the result of point {key!r} is not "
-                f"JSON-serialisable ({exc})"
-            ) from None
-        fresh = not self.path.exists() or self.path.stat().st_size == 0
-        with self.path.open("a", encoding="utf-8") as f:
-            if fresh:
-                f.write(self._header().decode("utf-8"))
-            f.write(text + "\n")
-            f.flush()
-            os.fsync(f.fileno())
-
-    def clear(self) -> None:
-        """Start the checkpoint afresh (the study record alone, if any)."""
-        write_atomic(self.path, self._header())
-        self._repaired = True
-
-    def _parse(self, text: str, number: int) -> tuple[str, object]:
-        try:
-            entry = json.loads(text)
-            return entry["key"], entry["result"]
-        except (ValueError, KeyError, TypeError):
-            raise CheckpointError(
-                f"{self.path}: line {number} is not a checkpoint entry "
-                '({"key": ..., "result": ...}); the file is corrupt or not a checkpoint'
-            ) from None
-
-    def _repair(self) -> None:
-        """Cut off a torn last line (one without its newline: its write did not finish)."""
-        if self._repaired or not self.path.exists():
-            return
-        with self.path.open("rb+") as f:
-            data = f.read()
-            if data and not data.endswith(b"\n"):
-                f.truncate(data.rfind(b"\n") + 1)
-                f.flush()
-                os.fsync(f.fileno())
-        self._repaired = True
 
 
 # --------------------------------------------------------------------------- executors
@@ -450,13 +346,36 @@ class Executor:
         return "processes" if self._pool is not None else "local"
 
     @property
+    def capacity(self) -> int:
+        """How many calls can run at once: 1 in this process, the number of worker
+        processes, or the Dask cluster's workers connected now (at least 1)."""
+        if self._client is not None:
+            return max(1, len(self._client.scheduler_info().get("workers", {})))
+        return self.workers if self._pool is not None else 1
+
+    @property
     def starting(self) -> bool:
         """Whether the worker processes are still starting.  A submit would wait for them;
         a sweep runs its first points in this process instead (see :func:`sweep`)."""
         return self._starter is not None and self._starter.is_alive()
 
     def submit(self, fn: Callable, /, *args: Any, **kwargs: Any):
-        """Schedule ``fn(*args, **kwargs)``; returns a future."""
+        """Schedule a call where the executor runs its work.
+
+        Parameters
+        ----------
+        fn : callable
+            The function; module-level (picklable) for processes or Dask.
+        *args, **kwargs
+            Its arguments (picklable likewise).
+
+        Returns
+        -------
+        future
+            With ``result()``, ``done()`` and ``cancel()``: a
+            :class:`concurrent.futures.Future`, a :class:`distributed.Future`, or, in this
+            process, a deferred call run when its result is first asked for.
+        """
         if self._client is not None:
             return self._client.submit(fn, *args, pure=False, **kwargs)
         if self._pool is not None:
@@ -464,16 +383,28 @@ class Executor:
         return _LocalFuture(fn, args, kwargs)
 
     def as_completed(self, futures: Iterable) -> Iterator:
-        """The futures, each as soon as it is done (in this process: in submission order)."""
+        """Yield futures as they finish.
+
+        Parameters
+        ----------
+        futures : iterable
+            Futures of this executor's :meth:`submit`.
+
+        Returns
+        -------
+        iterator
+            The futures, each as soon as it is done; in this process, in submission order,
+            each call run as it is reached (a cancelled one is skipped).
+        """
         futures = list(futures)
         if self._client is not None:
-            from distributed import as_completed
+            import distributed
 
-            return iter(as_completed(futures))
+            return iter(distributed.as_completed(futures))
         if self._pool is not None:
-            from concurrent.futures import as_completed
+            import concurrent.futures
 
-            return as_completed(futures)
+            return concurrent.futures.as_completed(futures)
         return self._local_as_completed(futures)
 
     @staticmethod
@@ -484,7 +415,13 @@ class Executor:
                 yield fut
 
     def cancel(self, futures: Iterable) -> None:
-        """Cancel every future of ``futures`` that has not started."""
+        """Cancel the futures that have not started (running and finished ones are kept).
+
+        Parameters
+        ----------
+        futures : iterable
+            Futures of this executor's :meth:`submit`.
+        """
         futures = list(futures)
         if self._client is not None and futures:
             self._client.cancel(futures)
@@ -532,10 +469,12 @@ def _process_pool(workers: int, preload: tuple[str, ...]):
     import multiprocessing
     from concurrent.futures import ProcessPoolExecutor
 
+    ctx: multiprocessing.context.BaseContext
     if "forkserver" in multiprocessing.get_all_start_methods():
-        ctx = multiprocessing.get_context("forkserver")
+        forkserver = multiprocessing.get_context("forkserver")
         # Effective only before the (one, shared) fork server has started.
-        ctx.set_forkserver_preload(list(preload))
+        forkserver.set_forkserver_preload(list(preload))
+        ctx = forkserver
     else:
         ctx = multiprocessing.get_context("spawn")
     return ProcessPoolExecutor(workers, mp_context=ctx, initializer=_worker_init)
@@ -595,7 +534,7 @@ def _dask_client(address: str):
 class SweepResult:
     """What a sweep produced.
 
-    Attributes
+    Parameters
     ----------
     done : dict
         key → result of every point that finished (with those read from the checkpoint).
@@ -619,9 +558,21 @@ class SweepResult:
         return not self.interrupted and not self.failed
 
 
-def _error_text(exc: BaseException) -> str:
-    """``Type: message (at file:line in function)``, the innermost frame where it was raised
-    (in a worker process, from the traceback text concurrent.futures sends back)."""
+def error_text(exc: BaseException) -> str:
+    """The one-line text a sweep keeps for a point whose function raised.
+
+    Parameters
+    ----------
+    exc : BaseException
+        The exception, raised here or in a worker process (whose traceback
+        :mod:`concurrent.futures` sends back as text, in ``exc.__cause__.tb``).
+
+    Returns
+    -------
+    str
+        ``Type: message (at file:line in function)``, the innermost frame where it was
+        raised; without a traceback, ``Type: message`` alone.
+    """
     text = "".join(traceback.format_exception_only(type(exc), exc)).strip()
     remote = getattr(exc.__cause__, "tb", None)
     if isinstance(remote, str):
@@ -645,7 +596,10 @@ def _keys_for(items: list, keys: Iterable[str] | None) -> list[str]:
         raise TypeError(f"sweep: keys must be strings, got {bad[0]!r}")
     if len(set(keys)) != len(keys):
         seen: set[str] = set()
-        dup = next(k for k in keys if k in seen or seen.add(k))
+        for dup in keys:
+            if dup in seen:
+                break
+            seen.add(dup)
         raise ValueError(f"sweep: keys must be unique, {dup!r} is repeated")
     return keys
 
@@ -704,7 +658,7 @@ def sweep(
             checkpoint.clear()
     todo = [(k, item) for k, item in zip(keys, items, strict=True) if k not in result.done]
     own = executor is None
-    ex = Executor() if own else executor
+    ex = Executor() if executor is None else executor
     try:
         _run(fn, todo, ex, checkpoint, result, label)
     finally:
@@ -742,10 +696,9 @@ def _collect(fut, key: str, checkpoint: Checkpoint | None, result: SweepResult) 
     except KeyboardInterrupt:
         raise
     except Exception as exc:
-        result.failed[key] = _error_text(exc)
+        result.failed[key] = error_text(exc)
         return
     if checkpoint is not None:
         checkpoint.add(key, value)
         value = json.loads(json.dumps(value, allow_nan=True))
     result.done[key] = value
-

@@ -46,11 +46,23 @@ FT_LB = 1.3558179483314004
 
 @dataclass(frozen=True)
 class Block:
-    """One piece of the report.
+    """One piece of the report, rendered alike in HTML and Markdown.
 
-    ``kind`` is ``"h1"``, ``"h2"``, ``"p"`` (text; ``**bold**`` and ```code``` are kept
-    as Markdown and rendered in HTML), ``"table"`` (``header`` and ``rows`` of strings) or
-    ``"figure"`` (``name``: the PNG file, ``png``: its bytes, ``text``: the caption).
+    Parameters
+    ----------
+    kind : str
+        ``"h1"``, ``"h2"`` (headings), ``"p"`` (a paragraph), ``"table"`` or ``"figure"``.
+    text : str
+        The heading's or paragraph's text (``**bold**`` and ```code``` are kept as
+        Markdown and rendered in HTML), or a figure's caption.
+    header : tuple of str
+        A table's column headings.
+    rows : tuple of tuple of str
+        A table's rows, each as many cells as ``header``.
+    name : str
+        A figure's PNG file name, beside the report (the Markdown links to it).
+    png : bytes
+        A figure's PNG image (the HTML embeds it).
     """
 
     kind: str
@@ -98,7 +110,20 @@ def _is_number(cell: str) -> bool:
 
 
 def render_html(blocks: list[Block], title: str) -> str:
-    """A self-contained page: inline style, figures as base64 ``data:`` URIs, no script."""
+    """The report as one self-contained HTML page.
+
+    Parameters
+    ----------
+    blocks : list of Block
+        The report's content, in order.
+    title : str
+        The page's title.
+
+    Returns
+    -------
+    str
+        The page: inline style, figures as base64 ``data:`` URIs, no script.
+    """
     parts = [
         "<!DOCTYPE html>",
         '<html lang="en"><head><meta charset="utf-8">',
@@ -144,7 +169,18 @@ def _md_cell(text: str) -> str:
 
 
 def render_markdown(blocks: list[Block]) -> str:
-    """The Markdown twin: the same blocks, figures as links to their PNG files."""
+    """The report as Markdown, the twin of :func:`render_html`.
+
+    Parameters
+    ----------
+    blocks : list of Block
+        The report's content, in order.
+
+    Returns
+    -------
+    str
+        The same blocks in Markdown, figures as links to their PNG files.
+    """
     lines: list[str] = []
     for b in blocks:
         if b.kind == "h1":
@@ -474,11 +510,11 @@ def _gap_blocks(sizing: Sizing, record: dict) -> list[Block]:
 
 
 def _front_blocks(front, png: bytes, limit: dict | None, design: list) -> list[Block]:
-    from .pareto import _split, display
+    from .front import display, split_quantity
 
     spec = front.spec
     unit = {"stroke": "mm", "peak_g": "g", "mass": "kg"}
-    swept = _split(spec.swept_name)[0]
+    swept = split_quantity(spec.swept_name)[0]
     rows = []
     for p in front.points:
         lim = float(display(spec.swept_name, p["limit"]))
@@ -522,8 +558,8 @@ def _front_blocks(front, png: bytes, limit: dict | None, design: list) -> list[B
             header=(
                 "#",
                 f"limit on {spec.swept} ({unit[swept]})",
-                f"{spec.x} ({unit[_split(spec.x)[0]]})",
-                f"{spec.y} ({unit[_split(spec.y)[0]]})",
+                f"{spec.x} ({unit[split_quantity(spec.x)[0]]})",
+                f"{spec.y} ({unit[split_quantity(spec.y)[0]]})",
                 "mark",
                 "start",
             ),
@@ -607,10 +643,13 @@ def build_report(
     )
     if front.interrupted:
         raise KeyboardInterrupt
-    record = front.optimum.get("record") or {
+    optimum = front.optimum
+    if optimum is None:  # optimum=True: an uninterrupted front has solved it
+        raise RuntimeError("report: the front returned without the problem's optimum")
+    record = optimum.get("record") or {
         "status": "error",
         "verified": False,
-        "message": front.optimum.get("error"),
+        "message": optimum.get("error"),
         "design": {},
         "load_cases": [],
         "active": [],

@@ -8,12 +8,12 @@ module asks how likely a fixed design is to exceed each limit when
   velocity change, peak × duration, scales with their product),
 - each secondary pulse's **size** (peak) is scaled by an uncertain factor and its **start**
   is uniform over the times that keep it on the base pulse
-  (:meth:`seatopt.pulses.Composite.secondary_window`), and
+  (:meth:`seatopt.physics.pulses.Composite.secondary_window`), and
 - the **occupant mass** is drawn between the 5th and the 95th percentile.
 
 The seat does not change with its occupant: it is built once for the nominal occupant
 (its stiffness k = (2πf_n)²·m_nominal and strength are then fixed) and simulated exactly
-(:func:`seatopt.batch.simulate`, a chunk of samples at a time) with each sampled mass.
+(:func:`seatopt.physics.batch.simulate`, a chunk of samples at a time) with each sampled mass.
 
 For each load case and limit (stroke limit, peak limit where set, break, bottoming) the
 result is the fraction of samples exceeding it with a **Clopper–Pearson** 95 % interval:
@@ -27,6 +27,9 @@ uniforms filled row by row (sample i's row does not depend on n), and transforme
 inverse CDFs; the samples are therefore the same whatever the number of workers and
 whatever order they finish in.  The uncertainty model is the ``[robust]`` table of a sizing
 file (docs/sweeps.md).
+
+The model itself (its factors, the samples' inputs and the perturbed pulses) is
+:mod:`seatopt.studies.uncertainty`; its public names are re-exported here.
 """
 
 from __future__ import annotations
@@ -37,16 +40,26 @@ import io
 import json
 import math
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Any
 
 import numpy as np
-from pydantic import BeforeValidator, Field, ValidationError, model_validator
 
-from ..fileformat import ProblemError, Strict, describe_errors, quantity
+from ..fileformat import ProblemError
 from ..physics import pulses
-from .executor import Checkpoint, Executor, sweep
+from .checkpoint import Checkpoint
+from .executor import Executor, sweep
+from .uncertainty import (
+    HYBRID_III_5TH_FEMALE,
+    HYBRID_III_95TH_MALE,
+    MassSpec,
+    Range,
+    RobustModel,
+    draw_inputs,
+    perturb,
+    robust_model,
+)
 
 __all__ = [
     "HYBRID_III_5TH_FEMALE",
@@ -64,211 +77,6 @@ __all__ = [
     "load_design",
 ]
 
-LB = 0.45359237  # kg per pound (exact)
-HYBRID_III_5TH_FEMALE = 108.0 * LB
-"""Mass of the Hybrid III 5th percentile female dummy, 108.0 lb (49.0 kg): NHTSA, "Hybrid
-III 5th Percentile Female", weight table of the dummy family (49 CFR 572 subpart O)."""
-HYBRID_III_95TH_MALE = 223.0 * LB
-"""Mass of the Hybrid III 95th percentile male dummy, 223 lb (101.2 kg)."""
-
-_Z95 = 1.6448536269514722  # Φ⁻¹(0.95): the 5th and 95th percentiles are μ ∓ 1.645σ
-_COLUMNS = ("peak", "duration", "secondary", "start", "mass")  # the uniforms' columns
-
-
-# --------------------------------------------------------------------------- the model
-
-
-def _number_or_range(value: Any) -> Any:
-    """A plain number is a fixed factor: the range [x, x]."""
-    if isinstance(value, int | float) and not isinstance(value, bool):
-        return {"min": value, "max": value}
-    return value
-
-
-class Range(Strict):
-    """A scale factor, uniform on [min, max] (equal ends: fixed)."""
-
-    min: float = Field(gt=0)
-    max: float = Field(gt=0)
-
-    @model_validator(mode="after")
-    def _ordered(self) -> Range:
-        if self.min > self.max:
-            raise ValueError(f"min ({self.min:g}) must not exceed max ({self.max:g})")
-        return self
-
-    def at(self, u: np.ndarray) -> np.ndarray:
-        """The factor at uniform quantiles ``u`` (inverse CDF)."""
-        return self.min + (self.max - self.min) * u
-
-
-Factor = Annotated[Range, BeforeValidator(_number_or_range)]
-Mass = Annotated[float, quantity("mass")]
-
-
-class MassSpec(Strict):
-    """Occupant mass between its 5th and 95th percentiles ``p5`` and ``p95``.
-
-    ``distribution = "uniform"``: uniform on [p5, p95] (the default: every occupant of the
-    range equally likely, which weighs the extremes more than a real population does).
-    ``"lognormal"``: the log-normal with these 5th and 95th percentiles, restricted to
-    [p5, p95] (ln m normal with μ = (ln p5 + ln p95)/2, σ = (ln p95 − ln p5)/(2·1.645)).
-    """
-
-    p5: Mass = Field(default=HYBRID_III_5TH_FEMALE, gt=0)
-    p95: Mass = Field(default=HYBRID_III_95TH_MALE, gt=0)
-    distribution: Literal["uniform", "lognormal"] = "uniform"
-
-    @model_validator(mode="after")
-    def _ordered(self) -> MassSpec:
-        if self.p5 > self.p95:
-            raise ValueError(f"p5 ({self.p5:g} kg) must not exceed p95 ({self.p95:g} kg)")
-        if self.distribution == "lognormal" and self.p5 == self.p95:
-            raise ValueError("a log-normal mass needs p5 < p95")
-        return self
-
-    def at(self, u: np.ndarray) -> np.ndarray:
-        """Masses (kg) at uniform quantiles ``u`` (inverse CDF)."""
-        if self.distribution == "uniform":
-            return self.p5 + (self.p95 - self.p5) * u
-        from scipy.special import ndtri
-
-        mu = 0.5 * (math.log(self.p5) + math.log(self.p95))
-        sigma = (math.log(self.p95) - math.log(self.p5)) / (2.0 * _Z95)
-        # The restriction to [p5, p95] is the middle 90 % of the log-normal's quantiles.
-        return np.exp(mu + sigma * ndtri(0.05 + 0.9 * np.asarray(u)))
-
-
-class RobustModel(Strict):
-    """The uncertainty model (the ``[robust]`` table; see docs/sweeps.md for the defaults'
-    reasons).  Factors are numbers (fixed) or ``{min, max}`` (uniform)."""
-
-    peak: Factor = Range(min=0.9, max=1.1)
-    duration: Factor = Range(min=0.9, max=1.1)
-    secondary_size: Factor = Range(min=0.5, max=1.5)
-    secondary_start: Literal["uniform", "nominal"] = "uniform"
-    occupant_mass: MassSpec = MassSpec()
-    samples: int = Field(default=1000, ge=1, le=10_000_000)
-    seed: int = Field(default=1, ge=0)
-
-
-class _RobustFile(Strict):
-    robust: RobustModel = RobustModel()
-
-
-def robust_model(table: dict | None, source: str = "") -> RobustModel:
-    """Validate a ``[robust]`` table (None: all defaults).
-
-    Raises
-    ------
-    ProblemError
-        One line per error: the file, the key (``robust.peak.min``) and the rule.
-    """
-    try:
-        return _RobustFile.model_validate({"robust": table or {}}).robust
-    except ValidationError as exc:
-        raise ProblemError(describe_errors(source or "[robust]", exc, "docs/sweeps.md")) from None
-
-
-def draw_inputs(model: RobustModel, samples: int, seed: int) -> dict[str, np.ndarray]:
-    """Every sample's random inputs: scale factors, secondary start fraction, mass (kg).
-
-    One generator (``numpy.random.default_rng(seed)``) fills an n × 5 matrix of uniforms
-    row by row, so sample i is the same for every n ≥ i + 1 and every number of workers.
-    """
-    u = np.random.default_rng(seed).random((samples, len(_COLUMNS)))
-    cols = dict(zip(_COLUMNS, u.T, strict=True))
-    return {
-        "peak": model.peak.at(cols["peak"]),
-        "duration": model.duration.at(cols["duration"]),
-        "secondary": model.secondary_size.at(cols["secondary"]),
-        "start": cols["start"] if model.secondary_start == "uniform" else np.full(samples, np.nan),
-        "mass": model.occupant_mass.at(cols["mass"]),
-    }
-
-
-# --------------------------------------------------------------------------- perturbed pulses
-
-
-def _stretch(p: pulses.Pulse, peak: float, duration: float) -> pulses.Pulse:
-    """A base pulse with its magnitude × ``peak`` and every time span × ``duration``."""
-    if isinstance(p, pulses.HalfSine):
-        return replace(p, amplitude=p.amplitude * peak, width=p.width * duration)
-    if isinstance(p, pulses.Trapezoid):
-        return replace(
-            p,
-            amplitude=p.amplitude * peak,
-            rise=p.rise * duration,
-            dwell=p.dwell * duration,
-            decay=p.decay * duration,
-        )
-    if isinstance(p, pulses.Triangle):
-        return replace(
-            p, amplitude=p.amplitude * peak, rise=p.rise * duration, width=p.width * duration
-        )
-    if isinstance(p, pulses.Record):
-        return pulses.Record(p.time * duration, p.values * peak, p.name, p.start)
-    raise TypeError(f"robust: cannot perturb a pulse of type {type(p).__name__}")
-
-
-def perturb(
-    pulse: pulses.Pulse,
-    peak: float = 1.0,
-    duration: float = 1.0,
-    secondary: float = 1.0,
-    start: float | None = None,
-) -> pulses.Pulse:
-    """The pulse of one sample.
-
-    Parameters
-    ----------
-    pulse : Pulse
-        The nominal pulse: a base pulse (half-sine, trapezoid, triangle, record), a
-        :class:`~seatopt.pulses.Composite` or a :class:`~seatopt.pulses.Sequence` of them.
-    peak, duration : float
-        Factors on the base pulse's magnitude and on every time span (rise, dwell, decay,
-        width; secondary widths too).  ΔV scales by ``peak * duration``.
-    secondary : float
-        Factor on each secondary half-sine's peak.
-    start : float, optional
-        Each secondary's start as a fraction of its window on the perturbed base pulse
-        (0: earliest, 1: latest).  None: the nominal start, its offset from the base
-        pulse's start scaled by ``duration``.
-
-    Returns
-    -------
-    Pulse
-        Of the same kind; a sequence keeps the gaps between its pulses.
-    """
-    if isinstance(pulse, pulses.Sequence):
-        placed: list[pulses.Pulse] = []
-        for i, p in enumerate(pulse.pulses):
-            q = perturb(p, peak, duration, secondary, start)
-            if i:
-                gap = p.start - pulse.pulses[i - 1].end
-                q = q.shifted(placed[-1].end + gap - q.start)
-            placed.append(q)
-        return pulses.Sequence(tuple(placed))
-    if not isinstance(pulse, pulses.Composite):
-        return _stretch(pulse, peak, duration)
-    t0 = pulse.base.start
-    base = _stretch(pulse.base, peak, duration)
-    moved = tuple(
-        replace(
-            s,
-            amplitude=s.amplitude * secondary,
-            width=s.width * duration,
-            start=t0 + (s.start - t0) * duration,
-        )
-        for s in pulse.secondaries
-    )
-    out = pulses.Composite(base, moved)
-    if start is None or not moved:
-        return out
-    windows = [out.secondary_window(i) for i in range(len(moved))]
-    return out.with_secondary_start(*(lo + (hi - lo) * start for lo, hi in windows))
-
-
 # --------------------------------------------------------------------------- one sample
 
 
@@ -284,7 +92,7 @@ class _Case:
 
 
 SIMULATORS = ("batch", "reference")
-"""How samples are simulated: the compiled batch simulator (:mod:`seatopt.batch`), or one
+"""How samples are simulated: the compiled batch simulator (:mod:`seatopt.physics.batch`), or one
 :func:`seatopt.physics.simulate.simulate` run each (the reference, a slow cross-check)."""
 
 _CHUNK = 100  # samples in one task: one batch call, one checkpoint line
@@ -403,6 +211,26 @@ def clopper_pearson(k: int, n: int, level: float = 0.95) -> tuple[float, float]:
     The bounds solve P(X ≥ k | p_lo) = α/2 and P(X ≤ k | p_hi) = α/2 for X ~ Bin(n, p),
     α = 1 − ``level``: p_lo = B(α/2; k, n − k + 1), p_hi = B(1 − α/2; k + 1, n − k), with
     p_lo = 0 for k = 0 and p_hi = 1 for k = n.
+
+    Parameters
+    ----------
+    k : int
+        Number of successes (here: samples exceeding a limit), 0 ≤ k ≤ n.
+    n : int
+        Number of trials (samples), ≥ 1.
+    level : float
+        Confidence level, 1 − α.
+
+    Returns
+    -------
+    tuple of float
+        (p_lo, p_hi), an interval whose coverage is at least ``level`` for every true p.
+
+    Examples
+    --------
+    >>> lo, hi = clopper_pearson(0, 1000)
+    >>> lo, round(hi, 5)
+    (0.0, 0.00368)
     """
     from scipy.stats import beta
 
@@ -435,7 +263,7 @@ def _stats(values: np.ndarray) -> dict:
 class RobustResult:
     """A Monte Carlo study's outcome.
 
-    Attributes
+    Parameters
     ----------
     inputs : dict of arrays
         Every sample's inputs (:func:`draw_inputs`).
@@ -457,7 +285,15 @@ class RobustResult:
     summary: dict
 
     def csv(self) -> str:
-        """One row per sample: inputs, then each load case's figures (SI, peak in g)."""
+        """The samples as the table of ``robust.csv``.
+
+        Returns
+        -------
+        str
+            A header, then one row per finished sample: its index and inputs (scale
+            factors, secondary start fraction, mass in kg), then each load case's peak (g),
+            maximum stroke (m), break and bottoming (0 or 1) and secondary start (s).
+        """
         names = [lc["name"] for lc in self.summary["load_cases"]]
         head = ["sample", "peak_scale", "duration_scale", "secondary_scale"]
         head += ["secondary_start_fraction", "mass_kg"]
@@ -549,6 +385,10 @@ def robust_study(
     Returns
     -------
     RobustResult
+        Every sample's inputs and figures, the failed samples' errors, and the summary:
+        per load case and limit, the probability of exceedance with its 95 %
+        Clopper–Pearson interval, the distributions of peak and stroke and the nominal
+        figures.  Ctrl-C returns what is done with ``interrupted=True``.
     """
     model = model or RobustModel()
     n = model.samples if samples is None else int(samples)
@@ -689,7 +529,22 @@ def _summary(sizing, design, model, n, seed, outputs, failed) -> dict:
 
 def histograms(result: RobustResult, sizing, index: int):
     """Histograms of one load case's peak occupant deceleration (g) and stroke (mm), with
-    the limits drawn and the exceedance probabilities in the legend.  Returns a Figure."""
+    the limits drawn and the exceedance probabilities in the legend.
+
+    Parameters
+    ----------
+    result : RobustResult
+        The study's outcome.
+    sizing : seatopt.sizing.Sizing
+        The problem it was run for.
+    index : int
+        The load case's index in ``sizing.load_cases``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels, peak and stroke (inches on the top axis), drawn headless (Agg).
+    """
     import matplotlib
 
     matplotlib.use("Agg")

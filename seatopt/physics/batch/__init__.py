@@ -9,6 +9,10 @@ dense sweep and refinement
 which remains the reference.
 """
 
+from . import _cache, _kernel, _law, _mode, _pulse, _roots
 from ._api import FIGURES, BatchResult, Worst, WorstCase, simulate, sweep, worst_case
+
+# Before the first call loads a compiled kernel: one that holds an edited callee is dropped.
+_cache.refresh([_roots, _law, _pulse, _mode, _kernel])
 
 __all__ = ["BatchResult", "Worst", "WorstCase", "simulate", "sweep", "worst_case", "FIGURES"]

@@ -4,19 +4,22 @@ from __future__ import annotations
 
 import math
 import weakref
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
 from .. import pulses as _pulses
 from ..seats import ForceLaw
 from ..units import G0, parse
+from . import _format as F
 from . import _kernel as K
 from ._encode import Encoded, encode_pulse, encode_seat
 
 __all__ = ["BatchResult", "Worst", "WorstCase", "simulate", "sweep", "worst_case", "FIGURES"]
+
+_T = TypeVar("_T")
 
 _MASS = 90.718474  # 200 lb, the report's passenger (simulate's default)
 
@@ -25,16 +28,30 @@ _MASS = 90.718474  # 200 lb, the report's passenger (simulate's default)
 class BatchResult:
     """Exact figures of many runs, as arrays of the broadcast shape of the inputs (SI).
 
-    Attributes
+    Parameters
     ----------
-    peak : occupant deceleration's maximum F/m, m/s² (with the weight, where on).
-    peak_g : the same in g.  peak_time : when it is reached, s.
-    max_stroke : largest distortion x, m.  stroke_time : when it is reached, s.
-    broke, bottomed : bool.  post_elastic_energy : area under the loading curve beyond the
-    elastic limit up to the largest distortion reached, J (Fig. 14).
-    dri : the Dynamic Response Index (:mod:`seatopt.physics.dri`), NaN unless asked for.
-    ok : False where a run could not be completed (a chattering kink, a seat that cannot
-    carry the weight); its figures are NaN.
+    peak : numpy.ndarray
+        Maximum occupant deceleration F/m, m/s² (with the weight, where it is on).
+    peak_g : numpy.ndarray
+        ``peak`` in g (divided by the run's ``g``).
+    peak_time : numpy.ndarray
+        Time at which ``peak`` is reached, s.
+    max_stroke : numpy.ndarray
+        Largest distortion x reached (slack included), m.
+    stroke_time : numpy.ndarray
+        Time at which ``max_stroke`` is reached, s.
+    broke : numpy.ndarray
+        bool: the distortion reached the seat's break stroke (the run stops there).
+    bottomed : numpy.ndarray
+        bool: the seat's distortion went past its bottoming stroke.
+    post_elastic_energy : numpy.ndarray
+        Area under the loading curve beyond the elastic limit up to the largest distortion
+        reached, J (Fig. 14).
+    dri : numpy.ndarray
+        Dynamic Response Index (:mod:`seatopt.physics.dri`), NaN unless asked for.
+    ok : numpy.ndarray
+        bool: False where a run could not be completed (a chattering kink, a seat that
+        cannot carry the weight); its figures are NaN.
     """
 
     peak: np.ndarray
@@ -51,8 +68,19 @@ class BatchResult:
     def __len__(self) -> int:
         return int(self.peak.size)
 
-    def row(self, index) -> BatchResult:
-        """The figures of one run (0-d arrays)."""
+    def row(self, index: Any) -> BatchResult:
+        """The figures of one run.
+
+        Parameters
+        ----------
+        index : int or tuple of int
+            Index of the run in the result's shape (as for numpy indexing).
+
+        Returns
+        -------
+        BatchResult
+            The run's figures, each a 0-d array.
+        """
         return BatchResult(**{k: np.asarray(getattr(self, k)[index]) for k in _FIELDS})
 
 
@@ -79,10 +107,11 @@ def _quantities(values: np.ndarray, dim: str, name: str) -> np.ndarray:
     return np.array(flat, dtype=float).reshape(values.shape)
 
 
-def _unique(objects: np.ndarray, encode) -> tuple[list, np.ndarray]:
+def _unique(objects: np.ndarray, encode: Callable[[Any], _T]) -> tuple[list[_T], np.ndarray]:
     """Encode each distinct object once; the index of each element's encoding."""
     seen: dict[int, int] = {}
-    codes, index = [], np.empty(objects.size, dtype=np.int64)
+    codes: list[_T] = []
+    index = np.empty(objects.size, dtype=np.int64)
     for i, obj in enumerate(objects.ravel()):
         key = id(obj)
         if key not in seen:
@@ -100,11 +129,17 @@ def _pack_seats(codes: list[np.ndarray]) -> np.ndarray:
     return out
 
 
-def _pack_pulses(codes: list[Encoded]):
+_Packed = tuple[
+    np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray
+]
+
+
+def _pack_pulses(codes: list[Encoded]) -> _Packed:
+    """The pulses' arrays concatenated, with their row pointers, in ``run_many``'s order."""
     piece_ptr = np.cumsum([0] + [c.pieces.shape[0] for c in codes])
     comp_ptr = np.cumsum([0] + [c.comp.size for c in codes])
     freq_ptr = np.cumsum([0] + [c.freqs.size for c in codes])
-    pieces = np.concatenate([c.pieces for c in codes]) if codes else np.zeros((0, K.P_COLS))
+    pieces = np.concatenate([c.pieces for c in codes]) if codes else np.zeros((0, F.P_COLS))
     return (
         np.ascontiguousarray(pieces),
         piece_ptr.astype(np.int64),
@@ -121,7 +156,7 @@ def _kernel_runs(
     seat_codes, seat_of, pulse_codes, pulse_of, masses, g_ws, v0s, dri, movable, shifts
 ) -> np.ndarray:
     """Call the kernel: (runs, N_OUT) figures."""
-    out = np.zeros((masses.size, K.N_OUT))
+    out = np.zeros((masses.size, F.N_OUT))
     if masses.size == 0:
         return out
     K.run_many(
@@ -141,7 +176,7 @@ def _kernel_runs(
 
 
 def _result(out: np.ndarray, shape: tuple, g: np.ndarray, dri: bool) -> BatchResult:
-    ok = out[:, K.O_STATUS] == K.STATUS_OK
+    ok = out[:, F.O_STATUS] == F.STATUS_OK
     bad = ~ok
 
     def col(i):
@@ -150,15 +185,15 @@ def _result(out: np.ndarray, shape: tuple, g: np.ndarray, dri: bool) -> BatchRes
         return v.reshape(shape)
 
     return BatchResult(
-        peak=col(K.O_PEAK),
-        peak_g=col(K.O_PEAK) / g.reshape(shape),
-        peak_time=col(K.O_TPEAK),
-        max_stroke=col(K.O_STROKE),
-        stroke_time=col(K.O_TSTROKE),
-        broke=(out[:, K.O_BROKE] != 0.0).reshape(shape),
-        bottomed=(out[:, K.O_BOTTOMED] != 0.0).reshape(shape),
-        post_elastic_energy=col(K.O_POST),
-        dri=col(K.O_DRI) / g.reshape(shape) if dri else np.full(shape, np.nan),
+        peak=col(F.O_PEAK),
+        peak_g=col(F.O_PEAK) / g.reshape(shape),
+        peak_time=col(F.O_TPEAK),
+        max_stroke=col(F.O_STROKE),
+        stroke_time=col(F.O_TSTROKE),
+        broke=(out[:, F.O_BROKE] != 0.0).reshape(shape),
+        bottomed=(out[:, F.O_BOTTOMED] != 0.0).reshape(shape),
+        post_elastic_energy=col(F.O_POST),
+        dri=col(F.O_DRI) / g.reshape(shape) if dri else np.full(shape, np.nan),
         ok=ok.reshape(shape),
     )
 
@@ -180,14 +215,20 @@ def simulate(
     Parameters
     ----------
     seats : ForceLaw or array-like of them
+        Seat force laws (:mod:`seatopt.physics.seats`), with numeric parameters.
     pulses : Pulse or array-like of them
-        Every pulse with a closed form: half-sines, trapezoids of every rise shape,
-        triangles, composites, sequences, records (linear between samples).
-    mass, weight, v0 : scalars or array-likes
-        Occupant mass (kg or a string with units), weight on (1 g preload, vertical axis),
-        initial distortion rate (m/s).
+        Floor decelerations a(t), every pulse with a closed form: half-sines, trapezoids of
+        every rise shape, triangles, composites, sequences, records (linear between
+        samples).
+    mass : float, str or array-like of them
+        Occupant mass m, kg or a string with units ("200 lb").
+    weight : bool or array-like of bool
+        Add the occupant's weight, a 1 g preload g_w = ``g`` (vertical axis); the run
+        starts at the static distortion that carries it.
+    v0 : float, str or array-like of them
+        Initial distortion rate ẋ(0), m/s.
     g : float
-        m/s² per g, for the weight, ``peak_g`` and the DRI.
+        Standard gravity, m/s² per g: the weight, ``peak_g`` and the DRI use it.
     dri : bool
         Also drive the spine model with F/m and report the DRI (from rest at the start).
 
@@ -257,8 +298,19 @@ def _encode_checked(pulse: Any) -> Encoded:
 
 @dataclass(frozen=True)
 class Worst:
-    """The secondary starts (s, one per secondary) that maximise one figure, its value
-    (m for the stroke, g for the peak and the DRI) and every figure at those starts."""
+    """The secondary starts that maximise one figure, with the figure's value there.
+
+    Parameters
+    ----------
+    figure : str
+        The figure maximised, a key of :data:`FIGURES`.
+    start : tuple of float
+        Start time of each secondary half-sine, s, in the pulse's order.
+    value : float
+        The figure's largest value: m for the stroke, g for the peak and the DRI.
+    result : BatchResult
+        Every figure of the run at ``start`` (0-d arrays).
+    """
 
     figure: str
     start: tuple[float, ...]
@@ -268,9 +320,23 @@ class Worst:
 
 @dataclass(frozen=True)
 class WorstCase:
-    """:func:`worst_case`'s answer: a :class:`Worst` per figure asked for (``case["stroke"]``),
-    whether any start swept or refined breaks or bottoms the seat, the sweep's step per
-    secondary (s) and the number of runs it took."""
+    """:func:`worst_case`'s answer: the worst timing of each figure asked for.
+
+    Index it by figure, ``case["stroke"]``.
+
+    Parameters
+    ----------
+    worst : dict of str to Worst
+        A :class:`Worst` per figure asked for.
+    broke : bool
+        Whether any start swept or refined breaks the seat.
+    bottomed : bool
+        Whether any start swept or refined bottoms the seat.
+    step : tuple of float
+        The sweep's step per secondary, s.
+    runs : int
+        Number of exact runs taken, sweep and refinement.
+    """
 
     worst: dict[str, Worst]
     broke: bool
@@ -330,11 +396,23 @@ def worst_case(
     Parameters
     ----------
     seat : ForceLaw
+        Seat force law (:mod:`seatopt.physics.seats`), with numeric parameters.
     pulse : Composite
         A base pulse with secondary half-sines (Table I, a fitted record's model, ...).
-    mass, weight, v0, g : as in :func:`simulate`.
-    of : figures to maximise.
-    budget : most runs of the joint sweep.
+    mass : float or str
+        Occupant mass m, kg or a string with units, as in :func:`simulate`.
+    of : sequence of str
+        Figures to maximise, each a key of :data:`FIGURES`: "stroke" (m), "peak_g" (g),
+        "dri".
+    weight : bool
+        Add the occupant's 1 g weight, as in :func:`simulate`.
+    v0 : float or str
+        Initial distortion rate ẋ(0), m/s.
+    g : float
+        Standard gravity, m/s² per g.
+    budget : int
+        Most runs of the joint sweep of several secondaries; the grid is made coarser to
+        fit.
     refine : bool
         Refine the sweep's maxima (default); without it the answer is the sweep's best
         sampled start, within the figure's change over one step of the true worst (a
@@ -343,12 +421,23 @@ def worst_case(
     Returns
     -------
     WorstCase
+        A :class:`Worst` per figure of ``of``, whether any start run broke or bottomed the
+        seat, the sweep's step per secondary and the number of runs taken.
+
+    Examples
+    --------
+    >>> from seatopt import batch, pulses, seats
+    >>> seat = seats.ElasticPlastic(stiffness=4.74e5, strength=24900.0, break_stroke=0.3048)
+    >>> case = batch.worst_case(seat, pulses.table_i("transport", 50), of=("stroke",))
+    >>> worst = case["stroke"]
+    >>> len(worst.start), worst.value > 0.0
+    (1, True)
     """
     if not isinstance(pulse, _pulses.Composite) or not pulse.secondaries:
         raise ValueError("batch.worst_case: the pulse must be a composite with secondaries")
-    figures = [FIGURES.get(f) for f in of]
-    if not of or None in figures:
+    if not of or any(f not in FIGURES for f in of):
         raise ValueError(f"batch.worst_case: figures must be among {list(FIGURES)}, got {of!r}")
+    figures = [FIGURES[f] for f in of]
     ctx = _Context([seat], pulse, mass, weight, v0, g, "dri" in of)
     grid, step = ctx.grid(budget)
     res = ctx.run(grid)
@@ -392,9 +481,19 @@ def sweep(
     seat : ForceLaw or sequence of them
         One seat, or D seats each run at every start.
     pulse : Composite
+        A base pulse with secondary half-sines whose starts are moved.
     starts : array-like
         Secondary start times (s): shape (N,) for a pulse with one secondary, (N, S) for S.
-    mass, weight, v0, g, dri : as in :func:`simulate`.
+    mass : float or str
+        Occupant mass m, kg or a string with units, as in :func:`simulate`.
+    weight : bool
+        Add the occupant's 1 g weight, as in :func:`simulate`.
+    v0 : float or str
+        Initial distortion rate ẋ(0), m/s.
+    g : float
+        Standard gravity, m/s² per g.
+    dri : bool
+        Also report the DRI, as in :func:`simulate`.
 
     Returns
     -------

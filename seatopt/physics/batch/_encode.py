@@ -18,11 +18,11 @@ import numpy as np
 from .. import pulses as _pulses
 from ..backend import is_symbolic
 from ..seats import ForceLaw
-from . import _kernel as K
+from . import _format as F
 
 __all__ = ["encode_seat", "encode_pulse", "Encoded"]
 
-_KINDS = {"linear": K.LINEAR, "ramp": K.RAMP, "step": K.STEP}
+_KINDS = {"linear": F.LINEAR, "ramp": F.RAMP, "step": F.STEP}
 
 
 def encode_seat(seat: ForceLaw) -> np.ndarray:
@@ -36,17 +36,17 @@ def encode_seat(seat: ForceLaw) -> np.ndarray:
     values += [v for _, coef, off, _ in terms for v in (coef, off)]
     if any(is_symbolic(v) for v in values):
         raise TypeError("batch: the seat has symbolic (CasADi) parameters; give numbers")
-    out = np.zeros(K.S_TERMS + 3 * len(terms))
-    out[K.S_NTERMS] = len(terms)
-    out[K.S_HYST] = 1.0 if seat.hysteretic else 0.0
-    out[K.S_K] = float(seat.stiffness)
-    out[K.S_SLACK] = float(seat.slack)
-    out[K.S_ZETA] = float(seat.damping_ratio)
-    out[K.S_XD] = float(seat.elastic_limit)
-    out[K.S_XB] = float(seat.break_stroke)
-    out[K.S_XBOT] = float(seat.bottoming_stroke)
+    out = np.zeros(F.S_TERMS + 3 * len(terms))
+    out[F.S_NTERMS] = len(terms)
+    out[F.S_HYST] = 1.0 if seat.hysteretic else 0.0
+    out[F.S_K] = float(seat.stiffness)
+    out[F.S_SLACK] = float(seat.slack)
+    out[F.S_ZETA] = float(seat.damping_ratio)
+    out[F.S_XD] = float(seat.elastic_limit)
+    out[F.S_XB] = float(seat.break_stroke)
+    out[F.S_XBOT] = float(seat.bottoming_stroke)
     for i, (kind, coef, off, _) in enumerate(terms):
-        out[K.S_TERMS + 3 * i : K.S_TERMS + 3 * i + 3] = (_KINDS[kind], float(coef), float(off))
+        out[F.S_TERMS + 3 * i : F.S_TERMS + 3 * i + 3] = (_KINDS[kind], float(coef), float(off))
     return out
 
 
@@ -84,10 +84,10 @@ def _record_rows(rec: _pulses.Record) -> np.ndarray:
     """A record's sample intervals, the linear interpolant on each (Record.closed_form)."""
     tt = rec.time + rec.start
     slope = np.diff(rec.values) / np.diff(tt)
-    rows = np.zeros((tt.size - 1, K.P_COLS))
-    rows[:, K.P_T0], rows[:, K.P_T1] = tt[:-1], tt[1:]
-    rows[:, K.P_C0] = rec.values[:-1] - slope * tt[:-1]
-    rows[:, K.P_C1] = slope
+    rows = np.zeros((tt.size - 1, F.P_COLS))
+    rows[:, F.P_T0], rows[:, F.P_T1] = tt[:-1], tt[1:]
+    rows[:, F.P_C0] = rec.values[:-1] - slope * tt[:-1]
+    rows[:, F.P_C1] = slope
     return rows
 
 
@@ -121,13 +121,13 @@ def encode_pulse(pulse: _pulses.Pulse) -> Encoded:
     for c, leaf in enumerate(leaves):
         if isinstance(leaf, _pulses.Record):
             rows = _record_rows(leaf)
-            rows[:, K.P_COMP] = c
+            rows[:, F.P_COMP] = c
         else:
-            rows = np.array(_shape_rows(leaf, c, slots), dtype=float).reshape(-1, K.P_COLS)
+            rows = np.array(_shape_rows(leaf, c, slots), dtype=float).reshape(-1, F.P_COLS)
         first_piece.append(bounds[-1])
         blocks.append(rows)
         bounds.append(bounds[-1] + len(rows))
-    pieces = np.concatenate(blocks) if blocks else np.zeros((0, K.P_COLS))
+    pieces = np.concatenate(blocks) if blocks else np.zeros((0, F.P_COLS))
     start = float(pulse.start)
     return Encoded(
         pieces=np.ascontiguousarray(pieces),

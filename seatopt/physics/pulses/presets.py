@@ -3,7 +3,7 @@
 Table I gives, per airplane category and velocity change, a base pulse (a half-sine, or a
 trapezoid with a rise time) and a secondary half-sine; the regulations give a minimum peak,
 a latest time to peak and a minimum velocity change, which AC 25.562-1B draws as a
-triangle.  Each preset is built from the shapes of :mod:`.shapes`.
+triangle.  Each preset is built from the shapes of :mod:`.shapes` and :mod:`.sums`.
 """
 
 from __future__ import annotations
@@ -11,7 +11,9 @@ from __future__ import annotations
 from typing import Any
 
 from ..units import G0, parse
-from .shapes import Composite, HalfSine, Pulse, Triangle, trapezoid_of_duration, triangle
+from .base import Pulse
+from .shapes import HalfSine, Triangle, trapezoid_of_duration, triangle
+from .sums import Composite
 
 __all__ = ["CFR_562", "DIRECTION_FACTORS", "TABLE_I", "TABLE_I_RISE", "cfr_562", "table_i"]
 
@@ -25,7 +27,7 @@ secondary peak (g) and duration (s), and the second-deceleration primary and sec
 magnitudes (g) for a 180 ft/s landing speed.
 """
 _COLUMNS = [50, 80, 130, 180]
-_ROWS = {
+_ROWS: dict[str, dict[str, list[float | None]]] = {
     "transport": dict(
         primary=[12, 18, 20, 20],
         duration=[0.20, 0.20, 0.25, 0.30],
@@ -89,6 +91,7 @@ def table_i(
     Parameters
     ----------
     category : {"transport", "cargo"}
+        The airplane category: the row group of the table.
     delta_v : {50, 80, 130, 180} or str
         The column: the approximate airplane velocity change in ft/s ("80 ft/s" also works).
     direction : {"longitudinal", "lateral", "rearward", "vertical"}
@@ -106,10 +109,21 @@ def table_i(
     g : float
         m/s² per g (9.80665; the report's 32 ft/s² is ``units.G_REPORT``).
 
+    Returns
+    -------
+    Composite
+        The base pulse with its secondary half-sine, in m/s² and s, starting at t = 0.
+
     Notes
     -----
     "Sine" in the rise-time row means the base pulse is a half-sine of the stated duration;
     otherwise a trapezoid with that rise time, an equal decay and the remaining dwell.
+
+    Examples
+    --------
+    >>> p = table_i("transport", 80)
+    >>> print(f"{p.base.peak / 9.80665:.0f} g for {p.duration:.2f} s, ΔV {p.delta_v:.2f} m/s")
+    18 g for 0.20 s, ΔV 23.99 m/s
     """
     if category not in ("transport", "cargo"):
         raise ValueError(f"Table I: category must be 'transport' or 'cargo', got {category!r}")
@@ -180,10 +194,31 @@ def cfr_562(part: int = 25, test: int = 2, seat: str = "other", g: float = G0) -
     Parameters
     ----------
     part : {23, 25, 27, 29}
+        The airworthiness standard: normal-category airplanes (23), transport airplanes
+        (25), normal (27) and transport (29) rotorcraft.
     test : {1, 2}
         1: mostly vertical (downward) test; 2: longitudinal (forward) test.
     seat : {"other", "first-row"}
         Part 23 only: first-row seats have a higher peak.
+    g : float
+        m/s² per g, for the peak given in g.
+
+    Returns
+    -------
+    Triangle
+        The test pulse (m/s², s): peak and time to peak from :data:`CFR_562`, and a
+        duration that gives the minimum velocity change.
+
+    Raises
+    ------
+    ValueError
+        If the part, test and seat name no pulse of :data:`CFR_562`.
+
+    Examples
+    --------
+    >>> p = cfr_562(25, 2)
+    >>> print(f"{p.peak / 9.80665:.0f} g, {p.delta_v / 0.3048:.0f} ft/s, {p.duration:.3f} s")
+    16 g, 44 ft/s, 0.171 s
     """
     # A seat the part does not define is an error, never the part's ordinary pulse.
     key = (part, test, seat)

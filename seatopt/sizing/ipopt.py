@@ -1,0 +1,216 @@
+"""IPOPT as the sizing NLP uses it: the solvers of one NLP (:class:`Ipopt`), their options,
+iteration cap and deadline, the smoothing bands of the two stages and the return statuses
+that count as converged.
+
+The NLP's graph (:mod:`seatopt.sizing.assemble`) knows nothing of the solver; this
+module knows nothing of the graph beyond its sizes.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from typing import Any
+
+import casadi as ca
+
+from .. import interrupt
+
+__all__ = [
+    "CONVERGED",
+    "EPS",
+    "NARROW_ITER",
+    "WARM_ITER",
+    "NARROW_CAP",
+    "Ipopt",
+    "ipopt_options",
+]
+
+
+CONVERGED = ("Solve_Succeeded", "Solved_To_Acceptable_Level")
+"""IPOPT's return statuses of a converged solve."""
+
+
+EPS = (5e-3, 1e-4)
+"""Kink smoothing of the NLP, as a fraction of the elastic distortion: the wide band the
+solve starts on, and the narrow one it finishes on."""
+
+
+NARROW_ITER = 60
+"""Iteration cap of a sequence's narrow stage.  A sequence's later deceleration meets the
+seat after the rebound and free flight, whose re-contact moves across the mesh with the
+design: where it moved far from its knot, the narrow band cost IPOPT its 600 iterations
+(measured on the three-axis seat), and where it did not, 10-30.  A sequence's narrow stage
+runs only for a round that the wide band fails to verify (its error in the rebound reaches
+~1 mm)."""
+
+
+NARROW_CAP = 50
+"""Iteration cap of a single window's narrow stage: it converges in a few dozen iterations
+on the shipped problems, and one that needs more has failed (the wide answer is kept)."""
+
+
+WARM_ITER = 200
+"""Iteration limit of a warm-started solve: from a settled start the warm solves of the
+shipped problems take at most 120 iterations."""
+
+
+_WARM = {
+    "ipopt.mu_strategy": "monotone",
+    "ipopt.mu_init": 1e-4,
+    "ipopt.warm_start_init_point": "yes",
+    "ipopt.warm_start_bound_push": 1e-6,
+    "ipopt.warm_start_mult_bound_push": 1e-6,
+}
+
+
+class _IterationCap(ca.Callback):
+    """IPOPT's iteration callback, stopping a solve after the iterations it is armed with
+    (:meth:`arm`): one solver then serves solves of different caps (the wide stage, and
+    the narrow stage at :data:`NARROW_CAP` or :data:`NARROW_ITER`), where a solver per
+    cap costs another IPOPT build (15-30 ms) for every NLP.  IPOPT then reports
+    ``User_Requested_Stop``, which the driver treats as not converged.  It also stops a
+    solve past the solve's deadline (the time budget of its local solves).  Called every
+    :attr:`STEP` iterations: every iteration cost 0.35 ms of Python (5 % of an
+    iteration at 60 intervals)."""
+
+    STEP = 10
+
+    def __init__(self, nx: int, ng: int, n_p: int):
+        ca.Callback.__init__(self)
+        self._sizes = {"x": nx, "lam_x": nx, "g": ng, "lam_g": ng, "f": 1, "lam_p": n_p}
+        self.limit: int | None = None
+        self.deadline = math.inf
+        self.count = 0
+        self.construct("iteration_cap", {})
+
+    def arm(self, limit: int | None, deadline: float = math.inf) -> None:
+        if limit is not None and limit % self.STEP:
+            raise ValueError(f"iteration cap {limit} is not a multiple of {self.STEP}")
+        # IPOPT calls back at iterations 0, STEP, 2 STEP, ...: count is the iteration.
+        self.limit, self.count, self.deadline = limit, -self.STEP, deadline
+
+    def get_n_in(self) -> int:
+        return ca.nlpsol_n_out()
+
+    def get_n_out(self) -> int:
+        return 1
+
+    def get_name_in(self, i: int) -> str:
+        return ca.nlpsol_out(i)
+
+    def get_name_out(self, i: int) -> str:
+        return "ret"
+
+    def get_sparsity_in(self, i: int) -> ca.Sparsity:
+        return ca.Sparsity.dense(self._sizes[ca.nlpsol_out(i)], 1)
+
+    def eval(self, arg):
+        self.count += self.STEP
+        late = time.process_time() > self.deadline
+        return [float(late or (self.limit is not None and self.count >= self.limit))]
+
+
+def ipopt_options(
+    kind: str, options: dict[str, Any], cap: _IterationCap, deadline: float
+) -> dict[str, Any]:
+    """The options of the sizing NLP's IPOPT solver.
+
+    ``warm`` starts with a small barrier parameter at the given point (the start is an
+    exact trajectory of a good design: a large barrier would first push it far into the
+    interior and cost hundreds of iterations), and gives up after :data:`WARM_ITER`
+    iterations; ``cold`` is IPOPT's default adaptive barrier, the fallback, with 600.
+    Shorter caps (the narrow stage's) come from the iteration callback ``cap``.
+
+    Parameters
+    ----------
+    kind : {"warm", "cold"}
+        The barrier strategy.
+    options : dict
+        Extra CasADi/IPOPT options, overriding these.
+    cap : _IterationCap
+        The iteration callback, called every ``_IterationCap.STEP`` iterations.
+    deadline : float
+        A :func:`time.process_time` time past which IPOPT stops (inf: none).
+
+    Returns
+    -------
+    dict
+        Options for :func:`casadi.nlpsol` with the ``"ipopt"`` plugin.
+    """
+    opts: dict[str, Any] = {
+        "ipopt.print_level": 0,
+        "ipopt.sb": "yes",  # no banner
+        "print_time": 0,
+        "ipopt.tol": 1e-8,
+        # MUMPS's own automatic scaling of the KKT matrix can send a crushable seat's
+        # sequence NLP into delayed pivots that exhaust its workspace: IPOPT then
+        # refactorises with ever more memory, minutes inside one iteration where no
+        # deadline is checked.  IPOPT's gradient scaling of the NLP is enough (the random
+        # suite solves to the same optima without MUMPS's).
+        "ipopt.mumps_scaling": 0,
+        "ipopt.max_iter": 600 if kind == "cold" else WARM_ITER,
+        **(_WARM if kind != "cold" else {"ipopt.mu_strategy": "adaptive"}),
+        **options,
+        "iteration_callback": cap,
+        "iteration_callback_step": _IterationCap.STEP,
+    }
+    if math.isfinite(deadline):  # IPOPT's own clock, checked every iteration
+        opts["ipopt.max_cpu_time"] = max(deadline - time.process_time(), 0.05)
+    return opts
+
+
+class Ipopt:
+    """IPOPT on one NLP: a solver per barrier strategy, built on first use and kept, all
+    sharing one iteration cap (:class:`_IterationCap`), so that a solve of any cap or
+    smoothing costs no rebuild.
+
+    Parameters
+    ----------
+    nlp : dict
+        The CasADi NLP: ``x`` (variables), ``f`` (objective), ``g`` (constraints) and
+        ``p`` (the smoothing ε).
+    ng : int
+        The number of constraints.
+    options : dict
+        Extra CasADi/IPOPT options (:func:`ipopt_options`).
+    """
+
+    def __init__(self, nlp: dict[str, ca.MX], ng: int, options: dict[str, Any]):
+        self._nlp, self._options = nlp, options
+        self._solvers: dict[str, ca.Function] = {}
+        self._cap = _IterationCap(nlp["x"].numel(), ng, 1)
+
+    def run(
+        self, kind: str, cap: int | None, deadline: float, **args: Any
+    ) -> tuple[dict[str, Any], dict[str, Any]]:
+        """One solve, stopped on Ctrl-C (:func:`seatopt.interrupt.watching`).
+
+        Parameters
+        ----------
+        kind : {"warm", "cold"}
+            The barrier strategy (:func:`ipopt_options`).
+        cap : int or None
+            The most iterations, a multiple of ``_IterationCap.STEP``; None for the
+            solver's own limit.
+        deadline : float
+            A :func:`time.process_time` time past which IPOPT stops (inf: none); the
+            solver built for ``kind`` keeps the CPU budget left at its build.
+        **args
+            The solver's inputs: ``x0``, ``lbx``, ``ubx``, ``lbg``, ``ubg``, ``p``.
+
+        Returns
+        -------
+        sol : dict
+            The solver's outputs (``x``, ``f``, ``lam_g``, ``lam_x``, ...).
+        stats : dict
+            IPOPT's statistics (``return_status``, ``iter_count``, ...).
+        """
+        if kind not in self._solvers:
+            opts = ipopt_options(kind, self._options, self._cap, deadline)
+            self._solvers[kind] = ca.nlpsol("sizing", "ipopt", self._nlp, opts)
+        solver = self._solvers[kind]
+        self._cap.arm(cap, deadline)
+        with interrupt.watching():  # IPOPT stopped on Ctrl-C is not a failed solve
+            sol = solver(**args)
+        return sol, dict(solver.stats())
