@@ -10,7 +10,8 @@ start at which the design exceeds a limit, breaks or bottoms is a violation.
 
 Summary: fraction verified, fraction within 0.5 % of the independent optimum (of the
 problems where either finds a feasible design), the worst gap, the violations, the statuses
-and the median and largest solve time.  Targets: every problem within 0.5 %, no violation,
+the median and largest solve time, and the share of the suite's solve time each stage
+of the solver takes (from its progress lines).  Targets: every problem within 0.5 %, no violation,
 median ≤ 1 s, largest ≤ 5 s.
 
 Usage: ``python benchmarks/bench_random.py [first_seed] [count] [workers]`` (default 0 60 2).
@@ -40,8 +41,9 @@ def _one(seed: int) -> dict:
     from seatopt.sizing import solve
 
     problem = random_problem(seed)
+    stages = _Stages()
     t0, c0 = time.perf_counter(), time.process_time()
-    result = solve(problem)
+    result = solve(problem, progress=stages)
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     t0 = time.perf_counter()
     best = exact_search(problem)
@@ -60,6 +62,7 @@ def _one(seed: int) -> dict:
         "missed": best.value is not None and not feasible,
         "solve_s": wall,
         "solve_cpu_s": cpu,
+        "stage_s": stages.seconds,
         "independent_s": time.perf_counter() - t0,
         "violations": violations(problem, result, CHECK_STARTS) if feasible else 0,
         "axes": len(problem.axes),
@@ -67,6 +70,26 @@ def _one(seed: int) -> dict:
         "worst_timing": any(c.worst for c in problem.load_cases),
         "objective_kind": problem.objective,
     }
+
+
+class _Stages:
+    """The solver's progress lines as wall seconds per stage (screen, descent, vertex,
+    local solve): each line closes the stage it names, so the time since the previous line
+    is that stage's."""
+
+    def __init__(self) -> None:
+        self.last = time.perf_counter()
+        self.seconds: dict[str, float] = {}
+
+    def __call__(self, line: str) -> None:
+        now = time.perf_counter()
+        stage = "local solve" if line.startswith("local solve") else line.split(":")[0]
+        stage = stage if stage in STAGES else "other"
+        self.seconds[stage] = self.seconds.get(stage, 0.0) + now - self.last
+        self.last = now
+
+
+STAGES = ("screen", "descent", "vertex", "local solve")
 
 
 def run(first: int = 0, count: int = 60, workers: int = 2) -> dict:
@@ -90,6 +113,7 @@ def run(first: int = 0, count: int = 60, workers: int = 2) -> dict:
     for r in rows:
         statuses[r["status"]] = statuses.get(r["status"], 0) + 1
     times = [r["solve_s"] for r in solved]
+    stage_total = {k: sum(r["stage_s"].get(k, 0.0) for r in solved) for k in (*STAGES, "other")}
     return {
         "benchmark": "seatopt solve on seeded random problems against an independent optimum",
         "seeds": [first, first + count - 1],
@@ -106,6 +130,7 @@ def run(first: int = 0, count: int = 60, workers: int = 2) -> dict:
         "median_solve_cpu_s": statistics.median(r["solve_cpu_s"] for r in solved)
         if solved
         else None,
+        "stage_share": {k: v / sum(times) for k, v in stage_total.items()} if times else None,
         "targets": {"within": TARGET_GAP, "violations": 0, "median_s": 1.0, "max_s": 5.0},
         "rows": rows,
     }

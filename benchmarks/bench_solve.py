@@ -30,6 +30,7 @@ file names as arguments to run only those.
 from __future__ import annotations
 
 import json
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -236,7 +237,42 @@ def run(names=(), literal: bool = False, random_count: int = 0) -> dict:
         print(json.dumps(rows[-1]), file=sys.stderr, flush=True)
     return {
         "benchmark": "sizing: seatopt vs differential evolution on the exact simulator",
+        **_summary(rows),
         "problems": rows,
+    }
+
+
+def _summary(rows: list[dict]) -> dict:
+    """The figures of the table: how many problems, how many hard, the least and median
+    speed-up to DE's first reaching seatopt's objective (all and hard ones), against DE run
+    to ``tol=1e-6``, and how many hard problems meet the target."""
+
+    def spread(values: list[float]) -> dict:
+        if not values:
+            return {"min": None, "median": None, "max": None}
+        return {"min": min(values), "median": statistics.median(values), "max": max(values)}
+
+    def speedups(subset: list[dict], key) -> list[float]:
+        return [v for r in subset if (v := key(r)) is not None]
+
+    def to_target(r: dict) -> float | None:
+        return r["speedup_to_same_objective"]
+
+    def to_tol(r: dict) -> float | None:
+        return r["versus_tol_1e-6"]["speedup"]
+
+    hard = [r for r in rows if r["hard"]]
+    return {
+        "count": len(rows),
+        "hard": len(hard),
+        "hard_meeting_20x": sum(bool(r["meets_20x"]) for r in hard),
+        "objective_within_0.5%_of_de": sum(
+            r["versus_tol_1e-6"]["objective_within_0.5%"] for r in rows
+        ),
+        "speedup_to_same_objective": spread(speedups(rows, to_target)),
+        "hard_speedup_to_same_objective": spread(speedups(hard, to_target)),
+        "speedup_vs_de_tol_1e-6": spread(speedups(rows, to_tol)),
+        "target_speedup_hard": TARGET_SPEED_UP,
     }
 
 

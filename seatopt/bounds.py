@@ -84,7 +84,8 @@ import cvxpy as cp
 import numpy as np
 from scipy.optimize import OptimizeResult
 
-from .physics.pulses import Composite, Pulse, Record, Sequence
+from .physics.pulses import Pulse
+from .physics.pulses.integrals import step_integrals
 from .physics.units import G0, parse
 
 __all__ = [
@@ -101,7 +102,6 @@ __all__ = [
 ]
 
 SCHEMES = ("relaxed", "zoh")
-_GL_X, _GL_W = np.polynomial.legendre.leggauss(5)
 _MAX_STEPS = 2_000_000
 _SOLVED = ("optimal", "optimal_inaccurate")
 
@@ -187,69 +187,6 @@ class Feasibility:
             f"{self.tolerance_g:g} g needs at least {need_in:.2f} in "
             f"({self.stroke_shortfall / 0.0254:.2f} in more)"
         )
-
-
-# --------------------------------------------------------------------------- pulse integrals
-
-
-def _breaks(pulse: Pulse) -> list[float]:
-    """Every time where the pulse (or its slope) may jump: corners and record samples."""
-    if isinstance(pulse, Record):
-        return list(pulse.time + pulse.start)
-    if isinstance(pulse, Composite):
-        out = _breaks(pulse.base)
-        for s in pulse.secondaries:
-            out += _breaks(s)
-        return out
-    if isinstance(pulse, Sequence):
-        return [c for p in pulse.pulses for c in _breaks(p)]
-    return list(pulse.corners())
-
-
-def step_integrals(
-    pulse: Pulse | None, grid: np.ndarray, g_w: float = 0.0
-) -> tuple[np.ndarray, np.ndarray]:
-    """A_k = ∫(a + g_w) ds and B_k = ∫(t_{k+1} − s)(a + g_w) ds over each step of ``grid``.
-
-    Exact to round-off for the package's pulses (see the module docstring).
-
-    Parameters
-    ----------
-    pulse : Pulse or None
-        Floor deceleration a(t), m/s²; ``None`` for none (only g_w acts).
-    grid : numpy.ndarray
-        Node times t_0 < … < t_N, s.
-    g_w : float
-        Constant deceleration added to the pulse, m/s² (the occupant's weight, 1 g, or 0).
-
-    Returns
-    -------
-    A : numpy.ndarray
-        Velocity change over each step, m/s (N).
-    B : numpy.ndarray
-        Displacement over each step from the load alone, m (N): the load's contribution to
-        x_{k+1} − x_k − h·v_k.
-    """
-    grid = np.asarray(grid, dtype=float)
-    n, h = grid.size - 1, np.diff(grid)
-    A = g_w * h
-    B = 0.5 * g_w * h * h
-    if pulse is None:
-        return A, B
-    extra = [c for c in _breaks(pulse) if grid[0] < c < grid[-1]]
-    pts = np.union1d(grid, np.asarray(extra, dtype=float))
-    lo, hi = pts[:-1], pts[1:]
-    keep = hi - lo > 1e-15 * max(grid[-1], 1.0)
-    lo, hi = lo[keep], hi[keep]
-    half, mid = 0.5 * (hi - lo), 0.5 * (hi + lo)
-    s = mid[:, None] + half[:, None] * _GL_X[None, :]
-    wts = half[:, None] * _GL_W[None, :]
-    a = np.asarray(pulse(s.ravel()), dtype=float).reshape(s.shape)
-    step = np.clip(np.searchsorted(grid, mid, side="right") - 1, 0, n - 1)
-    t_next = grid[step + 1]
-    A = A + np.bincount(step, weights=(wts * a).sum(axis=1), minlength=n)
-    B = B + np.bincount(step, weights=(wts * a * (t_next[:, None] - s)).sum(axis=1), minlength=n)
-    return A, B
 
 
 # --------------------------------------------------------------------------- the programs
