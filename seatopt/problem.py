@@ -621,7 +621,10 @@ def _param(value: Any, key: str, where: str, mass: float) -> float | Var:
             )
         lo, hi = one(value["min"], ".min"), one(value["max"], ".max")
         if not lo < hi:
-            raise ValueError(f"{where}.{key}: min must be below max (got {lo:g} and {hi:g} SI)")
+            raise ValueError(
+                f"{where}.{key}: min must be below max "
+                f"(got min = {value['min']!r}, max = {value['max']!r})"
+            )
         init = None if "initial" not in value else one(value["initial"], ".initial")
         return Var(lo, hi, init)
     return one(value, "")

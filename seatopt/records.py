@@ -39,9 +39,10 @@ secondary pulses superimposed.  :func:`fit_pulse` does this as a tool:
    ‖Dc − y‖²/M + λ Σ w_j c_j (weights w_j = the atom's ΔV, so the penalty is the velocity
    change spent), with λ = 0.05 λ_max (λ_max the smallest λ giving c = 0), solved by cvxpy
    (Clarabel);
-3. candidates: the base from the trapezoid atoms (amplitude-weighted mean of their
-   corners), secondaries from the half-sine atoms by greedy clustering (strongest first,
-   atoms whose centres are within half a width of a chosen one are merged into it);
+3. candidates: the base from the trapezoid atoms (the corners of the strongest, with the
+   amplitude of them all over its weight), secondaries from the half-sine atoms by greedy
+   clustering (strongest first, atoms whose centres are within half a width of a chosen
+   one are merged into it);
 4. *cardinality rule*: for k = 0 … ``max_secondaries`` the base and the first k candidates
    are refined by nonlinear least squares (``scipy.optimize.least_squares``, the model
    filtered like the record, plus a residual that holds the fitted ΔV to the record's);

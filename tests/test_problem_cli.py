@@ -179,7 +179,7 @@ def test_polish_must_be_a_boolean(tmp_path):
 @pytest.mark.parametrize(
     "lo, fragment",
     [
-        ("40 g", "axes.vertical.crush_force: min must be below max"),
+        ("40 g", "axes.vertical.crush_force: min must be below max (got min = '40 g'"),
         ("12 kg", "axes.vertical.crush_force.min"),
     ],
 )

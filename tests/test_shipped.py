@@ -111,9 +111,8 @@ def test_every_shipped_sizing_problem_has_a_pinned_optimum():
 def test_fast_shipped_case_reaches_its_pinned_optimum(name: str):
     """Shipped problems in the default run: optimal, verified, within 0.1 % of the pinned
     brute-force optimum (and not below it by more than the brute force's resolution).
-    0.1 %, not the issue's 1 %: transport 50 ft/s's wrong basin (the 30 Hz corner) lies
-    1.03 % above, and 1 % would barely tell them apart; both answers were measured within
-    7e-5 of their pins."""
+    0.1 %, not 1 %: transport 50 ft/s's wrong basin (the 30 Hz corner) lies 1.03 % above
+    its optimum, and 1 % would barely tell them apart."""
     _, result = _solve(name)
     pinned = PINNED[name].value
     assert result.status == "optimal" and result.verified

@@ -259,10 +259,10 @@ def run_windows(pulse: pulses.Pulse, tr, split: bool = False) -> list[Window]:
     seat (19.5 Hz) yields, unloads at 0.2 mm past its elastic limit and reloads 15 ms
     later; one memoryless window misread its stroke by about 0.8 mm.  The cuts cost NLP
     size and IPOPT iterations, so the solver uses them only once an uncut round fails to
-    verify or for a probe whose run unloads (see :func:`from_start`); not with a spine
-    model, whose states a cut would restart.  Cuts closer than :data:`CUT_GAP` to the
-    window's start, to each other or to the largest stroke are dropped: they would only
-    make windows too short to mesh.
+    verify or for a probe whose run unloads (see :func:`seatopt.sizing.local.from_start`);
+    not with a spine model, whose states a cut would restart.  Cuts closer than
+    :data:`CUT_GAP` to the window's start, to each other or to the largest stroke are
+    dropped: they would only make windows too short to mesh.
 
     Parameters
     ----------

@@ -111,7 +111,7 @@ class Checkpoint:
         Parameters
         ----------
         key : str
-            The point's stable name (see :func:`sweep`).
+            The point's stable name (see :func:`seatopt.studies.executor.sweep`).
         result : object
             Its result; must be JSON-serialisable (NaN and infinities allowed).
         """

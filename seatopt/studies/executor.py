@@ -300,8 +300,8 @@ class Executor:
     deadlock on a lock no thread of its own holds.  A fork server is a fresh interpreter
     that does nothing but fork workers, so it is idle (no lock held) whenever it forks.  It
     imports ``preload`` once, so a worker starts with them loaded, and a second pool in the
-    same program starts in a fraction of a second (measured: 0.1 s against 4 s for
-    importing in every worker).  A program that
+    same program starts in a fraction of a second instead of importing them in every
+    worker.  A program that
     starts workers must guard its top level with ``if __name__ == "__main__":`` (the
     workers import the main module).  Workers ignore SIGINT: the parent handles Ctrl-C.
 

@@ -95,7 +95,7 @@ SIMULATORS = ("batch", "reference")
 """How samples are simulated: the compiled batch simulator (:mod:`seatopt.physics.batch`), or one
 :func:`seatopt.physics.simulate.simulate` run each (the reference, a slow cross-check)."""
 
-_CHUNK = 100  # samples in one task: one batch call, one checkpoint line
+_CHUNK = 100  # samples in one task: one batch call, its samples checkpointed together
 
 
 @dataclass(frozen=True)
@@ -377,8 +377,8 @@ def robust_study(
     samples, seed : int, optional
         Override the model's.
     executor, checkpoint, resume
-        As for :func:`seatopt.studies.executor.sweep`; a task (and a checkpoint line) is a chunk of
-        samples, simulated in one batch.
+        As for :func:`seatopt.studies.executor.sweep`; a task is a chunk of samples,
+        simulated in one batch and checkpointed a line per sample.
     simulator : {"batch", "reference"}
         See :data:`SIMULATORS`.
 
