@@ -348,12 +348,18 @@ class Sizing:
 
 
 class SizingResult(OptimizeResult):
-    """The answer (an :class:`scipy.optimize.OptimizeResult`).
+    """The answer (an :class:`scipy.optimize.OptimizeResult`, a dict read as attributes).
 
-    Attributes: ``status`` (optimal / infeasible / unverified / failed), ``objective``
-    {name, value, unit}, ``design`` {axis: {parameter: SI value}}, ``load_cases`` (exact
-    figures per case, with the worst secondary start), ``nlp`` (the NLP's own figures),
-    ``verified``, ``active`` (active constraints with multipliers), ``solve_time_s``.
+    Attributes: ``status`` (optimal / local / infeasible / unverified / failed),
+    ``success`` (status is optimal), ``message``, ``objective`` {name, value, unit} and
+    ``fun`` (its value), ``design`` {axis: {parameter: SI value}}, ``load_cases`` (exact
+    figures per case, with the worst secondary start), ``nlp`` (the NLP's own figures, None
+    where no NLP gave the answer), ``verified``, ``violation`` (relative excess over the
+    limits in the exact run, 0 when none), ``active`` (the binding constraints and bounds
+    with their multipliers), ``better`` (for ``local``: the screened design that beats the
+    answer), ``certificate``, ``diagnosis``, ``solve_time_s``.  ``x`` is the design
+    scaled to the box, s ∈ [0, 1]ⁿ in the order of :func:`free_variables` (0 at each
+    free parameter's min, 1 at its max); ``design`` holds the same design in SI.
     """
 
     if TYPE_CHECKING:
