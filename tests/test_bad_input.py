@@ -27,6 +27,20 @@ def _csv(text, read):
     return case
 
 
+def _problem_with_record(tmp, record: str):
+    """Load a plain problem whose pulse is the CSV ``record`` (a run starts at t = 0, so a
+    record that begins before it would lose what it does there)."""
+    from seatopt.problem import load
+
+    (tmp / "record.csv").write_text(record)
+    toml = tmp / "record.toml"
+    toml.write_text(
+        '[seat]\nlaw = "elastic-plastic"\nstrength = "20 g"\nnatural_frequency = "10 Hz"\n'
+        '[pulse]\nkind = "csv"\npath = "record.csv"\n'
+    )
+    return load(toml)
+
+
 def _seat():
     return seats.Elastic(stiffness=1e5)
 
@@ -111,6 +125,12 @@ CASES = {
     "csv time not increasing": (
         _csv("time (ms), deceleration (g)\n0, 0\n10, 5\n10, 4\n20, 0\n", pulses.from_csv),
         "time must increase strictly, but sample 2 (0.01 s) does not exceed sample 1",
+    ),
+    "csv record before t = 0": (
+        lambda tmp: _problem_with_record(
+            tmp, "time (ms), deceleration (g)\n-100, 0\n-50, 20\n0, 0\n"
+        ),
+        "record.toml: pulse: the pulse starts at -0.1 s, before the run's t = 0",
     ),
     "csv header without units": (
         _csv("time, deceleration (g)\n0, 0\n1, 1\n", pulses.from_csv),

@@ -270,8 +270,9 @@ def _write_design(tmp_path: Path, design=DESIGN) -> Path:
 
 
 def test_cli_interrupt_and_resume(tmp_path, monkeypatch, capsys):
-    """Ctrl-C after 4 samples: exit 130, 4 samples checkpointed; --resume computes the other
-    8 and reports what a study without interruption reports."""
+    """Ctrl-C after 4 samples: exit 130, 4 samples checkpointed; a rerun without --resume is
+    refused and keeps them; --resume computes the other 8 and reports what a study without
+    interruption reports; --restart starts afresh."""
     import seatopt.studies.robust as robust
 
     monkeypatch.setattr(robust, "_CHUNK", 1)  # a task per sample, so that 4 updates are 4
@@ -293,12 +294,20 @@ def test_cli_interrupt_and_resume(tmp_path, monkeypatch, capsys):
     lines = (tmp_path / "a" / "robust-checkpoint.jsonl").read_text().splitlines()
     assert "study" in json.loads(lines[0]) and len(lines) == 1 + 4  # the study, 4 samples
 
+    # A rerun that forgets --resume would start afresh: refused, the 4 samples kept.
+    assert main([*argv, "--out", str(tmp_path / "a")]) == 2
+    err = capsys.readouterr().err
+    assert "holds 4 finished points" in err and "--resume" in err and "--restart" in err
+    assert (tmp_path / "a" / "robust-checkpoint.jsonl").read_text().splitlines() == lines
+
     assert main([*argv, "--out", str(tmp_path / "a"), "--resume"]) == 0
     resumed = json.loads(capsys.readouterr().out)
     assert resumed["resumed"] == 4 and resumed["completed"] == 12
     longer = [a if a != "12" else "15" for a in argv]  # a longer study keeps the 12 done
     assert main([*longer, "--out", str(tmp_path / "a"), "--resume"]) == 0
     assert json.loads(capsys.readouterr().out)["resumed"] == 12
+    assert main([*argv, "--out", str(tmp_path / "a"), "--restart"]) == 0  # asked: afresh
+    assert json.loads(capsys.readouterr().out)["resumed"] == 0
     assert main([*argv, "--out", str(tmp_path / "b")]) == 0
     fresh = json.loads(capsys.readouterr().out)
     assert fresh["load_cases"] == resumed["load_cases"]

@@ -8,6 +8,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from ..studies.checkpoint import Checkpoint, CheckpointError
 from ..studies.executor import MAX_WORKERS, Executor
 
 __all__ = [
@@ -109,7 +110,8 @@ def whole_number(lo: int, hi: int | None = None) -> Callable[[str], int]:
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    """Add ``--workers N``, ``--dask ADDRESS`` and ``--resume`` to a verb's parser.
+    """Add ``--workers N``, ``--dask ADDRESS``, ``--resume`` and ``--restart`` to a verb's
+    parser.
 
     Parameters
     ----------
@@ -130,11 +132,54 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         help="send the points to a Dask distributed scheduler, e.g. tcp://host:8786, or to "
         "local[:N], a local cluster of N worker processes started for this run",
     )
-    parser.add_argument(
+    again = parser.add_mutually_exclusive_group()
+    again.add_argument(
         "--resume",
         action="store_true",
         help="continue an interrupted run from the points saved in its output folder",
     )
+    again.add_argument(
+        "--restart",
+        action="store_true",
+        help="discard the points an earlier run saved in the output folder and start afresh",
+    )
+
+
+def keep_finished(path: Path, study: dict, args: argparse.Namespace) -> None:
+    """Refuse to discard the finished points of an earlier run of the same study unasked.
+
+    A sweep without ``--resume`` starts its checkpoint afresh; where the output folder
+    already holds points of this very study (problem file and options), that would
+    silently throw away hours of work for a forgotten flag, so the user must say which
+    they want.  A checkpoint of another study could not be resumed anyway, and is
+    replaced.
+
+    Parameters
+    ----------
+    path : Path
+        The checkpoint file the sweep will write.
+    study : dict
+        The sweep's study record (:func:`seatopt.provenance.study`).
+    args : argparse.Namespace
+        The verb's arguments (``resume``, ``restart``).
+
+    Raises
+    ------
+    ValueError
+        If ``path`` holds finished points of ``study`` and neither ``--resume`` nor
+        ``--restart`` is given.
+    """
+    if args.resume or args.restart or not path.exists():
+        return
+    try:
+        done = len(Checkpoint(path, study).load())
+    except CheckpointError:
+        return  # another study's, or not a checkpoint: nothing a resume could use
+    if done:
+        raise ValueError(
+            f"{path}: holds {done} finished point{'s' * (done != 1)} of an earlier run of this "
+            "study: add --resume to use them, or --restart to discard them"
+        )
 
 
 def executor_from_args(args: argparse.Namespace) -> Executor:

@@ -22,7 +22,17 @@ from ..studies.pareto import (
     write_outputs,
     x_span,
 )
-from .options import add_arguments, add_verb, default_out, executor_from_args, whole_number
+from .options import (
+    add_arguments,
+    add_verb,
+    default_out,
+    executor_from_args,
+    keep_finished,
+    whole_number,
+)
+
+CHECKPOINT = "pareto.checkpoint.jsonl"
+"""The front's checkpoint file in its output folder."""
 
 __all__ = ["register", "run"]
 
@@ -91,14 +101,14 @@ def run(args: argparse.Namespace) -> int:
     spec = settings(problem, sizing, args.x, args.y, args.points, args.range)
     out = Path(args.out or default_out("pareto", args.problem))
     out.mkdir(parents=True, exist_ok=True)
+    fp = study(args.problem, run_options(args))
+    keep_finished(out / CHECKPOINT, fp, args)
     with executor_from_args(args) as ex:
         front = pareto(
             sizing,
             spec,
             executor=ex,
-            checkpoint=Checkpoint(
-                out / "pareto.checkpoint.jsonl", study(args.problem, run_options(args))
-            ),
+            checkpoint=Checkpoint(out / CHECKPOINT, fp),
             resume=args.resume,
             starts=problem.options.starts,
             optimum=not args.no_optimum,

@@ -15,7 +15,10 @@ from ..problem import ProblemError, SizingProblem, build_sizing, load_sizing
 from ..provenance import provenance, run_options, study
 from ..studies.executor import Checkpoint
 from ..studies.robust import RobustResult, histograms, load_design, robust_model, robust_study
-from .options import add_arguments, add_verb, executor_from_args, whole_number
+from .options import add_arguments, add_verb, executor_from_args, keep_finished, whole_number
+
+CHECKPOINT = "robust-checkpoint.jsonl"
+"""The study's checkpoint file in its output folder."""
 
 if TYPE_CHECKING:
     from ..sizing import Sizing
@@ -80,18 +83,19 @@ def run(args: argparse.Namespace) -> int:
     model = robust_model(problem.robust, f"{args.problem}")
     if args.resume and not args.out:
         raise ValueError("--resume: needs --out, the folder of the checkpoint to resume")
-    design = load_design(args.design, sizing) if args.design else _solved_design(sizing, problem)
-    out = Path(args.out) if args.out else None
-    if out is not None:
-        out.mkdir(parents=True, exist_ok=True)
-    try:
-        executor = executor_from_args(args)
-    except RuntimeError as exc:  # no distributed package, or no scheduler at the address
-        raise ValueError(f"--dask: {exc}") from None
     # The sample count is not part of the study: samples are keyed by their index, so a
     # longer or shorter study resumes every sample it shares.
     options = {k: v for k, v in run_options(args).items() if k != "samples"}
     fp = study(args.problem, options)
+    out = Path(args.out) if args.out else None
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+        keep_finished(out / CHECKPOINT, fp, args)  # before any work
+    design = load_design(args.design, sizing) if args.design else _solved_design(sizing, problem)
+    try:
+        executor = executor_from_args(args)
+    except RuntimeError as exc:  # no distributed package, or no scheduler at the address
+        raise ValueError(f"--dask: {exc}") from None
     with executor as ex:
         result = robust_study(
             sizing,
@@ -100,7 +104,7 @@ def run(args: argparse.Namespace) -> int:
             samples=args.samples,
             seed=args.seed,
             executor=ex,
-            checkpoint=None if out is None else Checkpoint(out / "robust-checkpoint.jsonl", fp),
+            checkpoint=None if out is None else Checkpoint(out / CHECKPOINT, fp),
             resume=args.resume,
         )
     summary = {

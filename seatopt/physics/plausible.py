@@ -68,7 +68,8 @@ def check_pulse(pulse, where: str, crash: bool = True) -> None:
     Raises
     ------
     ValueError
-        If the peak or velocity change is not a finite number, the peak exceeds
+        If the pulse starts before t = 0 (a record with negative sample times), the peak
+        or velocity change is not a finite number, the peak exceeds
         :data:`MAX_PEAK_G`, or (with ``crash``) the velocity change exceeds
         :data:`MAX_DELTA_V` or is not positive (decelerations are positive in seatopt: a
         record mostly below zero has its sign flipped).
@@ -76,6 +77,13 @@ def check_pulse(pulse, where: str, crash: bool = True) -> None:
     peak, dv = pulse.peak, pulse.delta_v
     if not (math.isfinite(peak) and math.isfinite(dv)):
         raise ValueError(f"{where}: the pulse's peak or velocity change is not a number")
+    first = min(pulse.corners(), default=0.0)
+    if first < 0:
+        # Every run starts at t = 0: what a pulse does before it would be dropped unseen.
+        raise ValueError(
+            f"{where}: the pulse starts at {first:.4g} s, before the run's t = 0: shift its "
+            "time so that it starts at 0 or later (a record's pre-trigger samples)"
+        )
     if peak / G0 > MAX_PEAK_G:
         raise ValueError(
             f"{where}: pulse peak {peak / G0:.4g} g exceeds {MAX_PEAK_G:g} g: check its unit "

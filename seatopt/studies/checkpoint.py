@@ -86,7 +86,7 @@ class Checkpoint:
             if self.study is not None:
                 raise CheckpointError(
                     f"{self.path}: records no study, so it may hold another problem's "
-                    "points; run without --resume to start afresh"
+                    "points; run with --restart to start afresh"
                 )
             return False
         if self.study is not None:
@@ -96,7 +96,7 @@ class Checkpoint:
             if differ:
                 raise CheckpointError(
                     f"{self.path}: written for another study: {'; '.join(differ)}; run "
-                    "without --resume to start afresh, or give another --out"
+                    "with --restart to start afresh, or give another --out"
                 )
         return True
 
