@@ -12,10 +12,11 @@ call compiles afresh.
 
 from __future__ import annotations
 
-import ast
 import hashlib
 import importlib.util
 import os
+import re
+import sys
 import tempfile
 from collections.abc import Iterable
 from pathlib import Path
@@ -56,28 +57,26 @@ def sources(modules: Iterable[ModuleType]) -> list[Path]:
     return sorted(found.values())
 
 
+_FROM = re.compile(r"^from\s+(\.+)([\w.]*)\s+import\s+(\([^)]*\)|[^\n]*)", re.MULTILINE)
+"""A module-level relative import: its dots, its module and the names it imports."""
+
+
 def _relative_imports(name: str, path: Path) -> list[tuple[str, Path]]:
-    """The (name, file) of each module a source imports relatively."""
+    """The (name, file) of each module a source imports relatively at module level.
+
+    Read with a regular expression rather than parsed: this runs on every import of the
+    batch package, and the modules it names are already imported (``sys.modules``).
+    """
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
     out = []
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.ImportFrom) and node.level:
-            base = importlib.util.resolve_name("." * node.level + (node.module or ""), package)
-            for target in [base] + [f"{base}.{a.name}" for a in node.names]:
-                if (file := _source_file(target)) is not None:
-                    out.append((target, file))
+    for dots, module, names in _FROM.findall(path.read_text(encoding="utf-8")):
+        base = importlib.util.resolve_name(dots + module, package)
+        listed = re.sub(r"#[^\n]*", "", names).strip("() \n").split(",")
+        for target in [base] + [f"{base}.{n.split()[0]}" for n in listed if n.strip()]:
+            file = getattr(sys.modules.get(target), "__file__", None)
+            if file is not None and file.endswith(".py"):
+                out.append((target, Path(file)))
     return out
-
-
-def _source_file(name: str) -> Path | None:
-    """The file of module ``name``; None if it is not a module (an imported constant)."""
-    try:
-        spec = importlib.util.find_spec(name)
-    except (ImportError, ValueError):  # a name inside a module, not a module
-        return None
-    if spec is None or not spec.origin or not spec.origin.endswith(".py"):
-        return None
-    return Path(spec.origin)
 
 
 def digest(files: Iterable[Path]) -> str:
