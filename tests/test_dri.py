@@ -107,7 +107,7 @@ def test_vertical_absorber_with_a_dri_limit_against_a_scan():
     tight = solve(
         replace(sizing, axes=(replace(sizing.axes[0], dri_limit=d_star - 0.5),)),
         starts=1,
-        time_budget=30.0,
+        budget=1.8e6,
     )
     assert tight.status == "infeasible"
     assert any(v["constraint"] == "DRI" for v in tight.diagnosis["violated"])

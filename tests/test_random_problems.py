@@ -107,7 +107,7 @@ def test_where_no_design_is_known_any_answer_holds(seed):
 # Known shortfalls (xfail strict: each must start passing, and then its entry goes).
 SHORT = {
     6: "the answer (local, the descended design) is 0.6 % above the independent optimum: the "
-    "NLP does not verify within the time budget (a worst-timing break-stroke problem)",
+    "NLP does not verify within the work budget (a worst-timing break-stroke problem)",
 }
 
 

@@ -15,7 +15,7 @@ from seatopt import pulses
 from seatopt.problem import build_sizing, load_sizing
 from seatopt.sizing import Axis, LoadCase, Sizing, Var, solve
 from seatopt.sizing.exact import exact_row, reference_run
-from seatopt.sizing.ipopt import _IterationCap
+from seatopt.sizing.ipopt import Ipopt, Work, _IterationCap
 from seatopt.sizing.model import design_values, free_variables
 from seatopt.sizing.nlp import NLP, scenarios
 from seatopt.sizing.pipeline import _axis_problems
@@ -157,6 +157,84 @@ def test_iteration_cap_stops_ipopt_at_the_armed_iteration():
     solver(x0=np.full(10, -1.2), lbg=-1e3, ubg=1e3, p=0.0)
     assert solver.stats()["return_status"] == "User_Requested_Stop"
     assert solver.stats()["iter_count"] == 20
+
+
+def _rosenbrock(n: int = 10) -> Ipopt:
+    x = ca.MX.sym("x", n)
+    f = ca.sum1(100 * (x[1:] - x[:-1] ** 2) ** 2 + (1 - x[:-1]) ** 2)
+    p = ca.MX.sym("p")
+    return Ipopt({"x": x, "f": f, "g": ca.sum1(x) + p, "p": p}, 1, {"ipopt.tol": 1e-10})
+
+
+def test_the_work_budget_stops_ipopt_by_iterations_not_by_the_clock(monkeypatch):
+    """A work budget of W variable-iterations lets an n-variable NLP run W/n iterations
+    (rounded down to the cap's STEP), charges what was used, and stops the next solve at
+    once when it is spent.  The Rosenbrock function in 10 variables from -1.2 takes
+    IPOPT more than 20 iterations, so a budget of 25 iterations' work stops it at 20.
+    The stop must not depend on the machine's speed: with the process clock running
+    three times as fast (a machine three times slower, or loaded), the solve is the
+    same, iterate for iterate; a budget in CPU seconds would stop it sooner."""
+    args = dict(x0=np.full(10, -1.2), lbg=-1e3, ubg=1e3, p=0.0)
+    work = Work(25 * 10)
+    sol, stats = _rosenbrock().run("warm", None, work, **args)
+    assert stats["return_status"] == "User_Requested_Stop"
+    assert stats["iter_count"] == 20 and work.used == 200.0 and not work.spent()
+    _, again = _rosenbrock().run("warm", None, work, **args)
+    assert again["iter_count"] == 0  # 50 variable-iterations left: not one STEP of 10
+    import seatopt.sizing.ipopt as ipopt_module
+
+    clock = ipopt_module.time.process_time
+    monkeypatch.setattr(ipopt_module.time, "process_time", lambda: 3.0 * clock())
+    slow, slow_stats = _rosenbrock().run("warm", None, Work(25 * 10), **args)
+    assert slow_stats["iter_count"] == 20
+    assert np.array_equal(np.array(slow["x"]), np.array(sol["x"]))
+
+
+def test_a_healthy_solve_is_not_stopped_by_the_run_away_guard():
+    """The guard against solves whose linear algebra runs away (:meth:`Work.seconds`)
+    allows more CPU per variable-iteration than any converged solve of the randomized
+    suite took: an unbudgeted Rosenbrock solve and one with twenty times the work it
+    needs converge alike (f = 0 at all ones), in the same iterations."""
+    args = dict(x0=np.full(10, -1.2), lbg=-1e3, ubg=1e3, p=0.0)
+    free_sol, free_stats = _rosenbrock().run("cold", None, Work(), **args)
+    assert free_stats["return_status"] == "Solve_Succeeded"
+    need = free_stats["iter_count"] * 10
+    sol, stats = _rosenbrock().run("cold", None, Work(20 * need), **args)
+    assert stats["return_status"] == "Solve_Succeeded"
+    assert stats["iter_count"] == free_stats["iter_count"] and float(sol["f"]) < 1e-12
+
+
+def test_an_axis_below_the_peak_of_another_is_not_solved_and_does_not_demote_the_answer():
+    """The least peak of a two-axis seat is the larger of the axes' least peaks.  The
+    forward axis (the solve docstring's seat: 15 Hz, 20 g × 100 ms half-sine, 0.3 m)
+    needs about 11.5 g; the vertical one, in a 6 g × 100 ms half-sine with the same
+    stroke, far less.  Expected: the problem's optimum is the forward axis's own optimum
+    (solved alone, an independent solve), status ``optimal``; the vertical design is
+    taken from the descent without a local solve, holds at its limits, and its peak
+    lies below the answer; the wrong answers caught are a vertical axis that demotes
+    the status to ``local`` for not being minimal itself, and a combined peak that is
+    not the forward axis's optimum."""
+    forward = Axis(
+        "forward",
+        "elastic-plastic",
+        {"strength": Var(2000.0, 40000.0), "natural_frequency": 15.0},
+        stroke_limit=0.3,
+    )
+    vertical = replace(forward, name="vertical")
+    cases = (
+        LoadCase("crash", "forward", pulses.half_sine("20 g", "100 ms")),
+        LoadCase("drop", "vertical", pulses.half_sine("6 g", "100 ms")),
+    )
+    lines: list[str] = []
+    both = solve(Sizing(axes=(forward, vertical), load_cases=cases), progress=lines.append)
+    alone = solve(Sizing(axes=(forward,), load_cases=cases[:1]))
+    assert alone.status == "optimal"
+    assert both.status == "optimal" and both.verified
+    assert both.objective["value"] == pytest.approx(alone.objective["value"], rel=1e-6)
+    assert any(line.startswith("below the") for line in lines)
+    drop = next(c for c in both.load_cases if c["axis"] == "vertical")
+    assert drop["peak_g"] < both.objective["value"] * (1 - 1e-3)
+    assert drop["max_stroke_m"] <= 0.3 and not drop["broke"]
 
 
 @pytest.mark.usefixtures("default_sigint")

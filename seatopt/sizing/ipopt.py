@@ -1,6 +1,6 @@
 """IPOPT as the sizing NLP uses it: the solvers of one NLP (:class:`Ipopt`), their options,
-iteration cap and deadline, the smoothing bands of the two stages and the return statuses
-that count as converged.
+iteration cap and work budget (:class:`Work`), the smoothing bands of the two stages and
+the return statuses that count as converged.
 
 The NLP's graph (:mod:`seatopt.sizing.assemble`) knows nothing of the solver; this
 module knows nothing of the graph beyond its sizes.
@@ -23,6 +23,7 @@ __all__ = [
     "WARM_ITER",
     "NARROW_CAP",
     "Ipopt",
+    "Work",
     "ipopt_options",
 ]
 
@@ -64,13 +65,97 @@ _WARM = {
 }
 
 
+PATHOLOGICAL_RATE = 3e-5
+"""CPU seconds per variable-iteration of a budget past which its solves have run away: over
+the randomized suite on this 2-core machine, converged IPOPT solves cost 14 µs per
+variable-iteration at the median and 32 µs at the most, solves lost in a long restoration
+phase up to 150 µs."""
+
+
+class Work:
+    """The IPOPT work a solve may spend, in variable-iterations: each iteration of an NLP
+    with n variables costs n.
+
+    An iteration's cost grows with the NLP's size (its function evaluations and the
+    factorisation of its sparse KKT matrix), so this is a measure of the work done that
+    does not depend on the machine or its load: the same problem gets the same answer
+    on any machine, at any load, only sooner or later.  IPOPT is stopped (by the
+    iteration cap, checked every :attr:`_IterationCap.STEP` iterations) where the next
+    step would overdraw it.
+
+    Parameters
+    ----------
+    limit : float
+        The variable-iterations allowed; ``math.inf`` for no limit.
+    """
+
+    def __init__(self, limit: float = math.inf):
+        self.limit, self.used = float(limit), 0.0
+        self._guard = time.process_time() + self.limit * PATHOLOGICAL_RATE
+
+    def spent(self) -> bool:
+        """Whether the budget is used up.
+
+        Returns
+        -------
+        bool
+            True once the iterations charged reach the limit.
+        """
+        return self.used >= self.limit
+
+    def iterations(self, nx: int) -> int | None:
+        """The iterations left for an NLP of ``nx`` variables, a multiple of the iteration
+        cap's step (None: no limit).
+
+        Parameters
+        ----------
+        nx : int
+            The NLP's number of variables.
+
+        Returns
+        -------
+        int or None
+            The iterations that fit in what is left.
+        """
+        if math.isinf(self.limit):
+            return None
+        whole = int(max(self.limit - self.used, 0.0) // (nx * _IterationCap.STEP))
+        return whole * _IterationCap.STEP
+
+    def seconds(self) -> float:
+        """The CPU time left before IPOPT is stopped regardless (inf: no limit): the whole
+        budget at :data:`PATHOLOGICAL_RATE`, counted from the budget's creation.  Only
+        solves whose linear algebra runs away (MUMPS reallocating for a KKT matrix
+        regularised by 1e16 in a long restoration phase) reach it, so that the answer of
+        a healthy solve does not depend on the machine's speed or load.
+
+        Returns
+        -------
+        float
+            Seconds of CPU time, at least 0.05.
+        """
+        return max(self._guard - time.process_time(), 0.05)
+
+    def charge(self, iterations: int, nx: int) -> None:
+        """Charge a solve's iterations of an NLP of ``nx`` variables.
+
+        Parameters
+        ----------
+        iterations : int
+            The iterations IPOPT took.
+        nx : int
+            The NLP's number of variables.
+        """
+        self.used += float(iterations) * nx
+
+
 class _IterationCap(ca.Callback):
     """IPOPT's iteration callback, stopping a solve after the iterations it is armed with
     (:meth:`arm`): one solver then serves solves of different caps (the wide stage, and
     the narrow stage at :data:`NARROW_CAP` or :data:`NARROW_ITER`), where a solver per
     cap costs another IPOPT build (15-30 ms) for every NLP.  IPOPT then reports
     ``User_Requested_Stop``, which the driver treats as not converged.  It also stops a
-    solve past the solve's deadline (the time budget of its local solves).  Called every
+    solve that has run away (:meth:`Work.seconds`).  Called every
     :attr:`STEP` iterations: every iteration cost 0.35 ms of Python (5 % of an
     iteration at 60 intervals)."""
 
@@ -80,15 +165,15 @@ class _IterationCap(ca.Callback):
         ca.Callback.__init__(self)
         self._sizes = {"x": nx, "lam_x": nx, "g": ng, "lam_g": ng, "f": 1, "lam_p": n_p}
         self.limit: int | None = None
-        self.deadline = math.inf
         self.count = 0
+        self.guard = math.inf
         self.construct("iteration_cap", {})
 
-    def arm(self, limit: int | None, deadline: float = math.inf) -> None:
+    def arm(self, limit: int | None, guard: float = math.inf) -> None:
         if limit is not None and limit % self.STEP:
             raise ValueError(f"iteration cap {limit} is not a multiple of {self.STEP}")
         # IPOPT calls back at iterations 0, STEP, 2 STEP, ...: count is the iteration.
-        self.limit, self.count, self.deadline = limit, -self.STEP, deadline
+        self.limit, self.count, self.guard = limit, -self.STEP, guard
 
     def get_n_in(self) -> int:
         return ca.nlpsol_n_out()
@@ -107,13 +192,11 @@ class _IterationCap(ca.Callback):
 
     def eval(self, arg):
         self.count += self.STEP
-        late = time.process_time() > self.deadline
-        return [float(late or (self.limit is not None and self.count >= self.limit))]
+        ran_away = time.process_time() > self.guard  # see Work.seconds
+        return [float(ran_away or (self.limit is not None and self.count >= self.limit))]
 
 
-def ipopt_options(
-    kind: str, options: dict[str, Any], cap: _IterationCap, deadline: float
-) -> dict[str, Any]:
+def ipopt_options(kind: str, options: dict[str, Any], cap: _IterationCap) -> dict[str, Any]:
     """The options of the sizing NLP's IPOPT solver.
 
     ``warm`` starts with a small barrier parameter at the given point (the start is an
@@ -130,8 +213,6 @@ def ipopt_options(
         Extra CasADi/IPOPT options, overriding these.
     cap : _IterationCap
         The iteration callback, called every ``_IterationCap.STEP`` iterations.
-    deadline : float
-        A :func:`time.process_time` time past which IPOPT stops (inf: none).
 
     Returns
     -------
@@ -146,7 +227,7 @@ def ipopt_options(
         # MUMPS's own automatic scaling of the KKT matrix can send a crushable seat's
         # sequence NLP into delayed pivots that exhaust its workspace: IPOPT then
         # refactorises with ever more memory, minutes inside one iteration where no
-        # deadline is checked.  IPOPT's gradient scaling of the NLP is enough (the random
+        # budget is checked.  IPOPT's gradient scaling of the NLP is enough (the random
         # suite solves to the same optima without MUMPS's).
         "ipopt.mumps_scaling": 0,
         "ipopt.max_iter": 600 if kind == "cold" else WARM_ITER,
@@ -155,8 +236,6 @@ def ipopt_options(
         "iteration_callback": cap,
         "iteration_callback_step": _IterationCap.STEP,
     }
-    if math.isfinite(deadline):  # IPOPT's own clock, checked every iteration
-        opts["ipopt.max_cpu_time"] = max(deadline - time.process_time(), 0.05)
     return opts
 
 
@@ -179,12 +258,14 @@ class Ipopt:
     def __init__(self, nlp: dict[str, ca.MX], ng: int, options: dict[str, Any]):
         self._nlp, self._options = nlp, options
         self._solvers: dict[str, ca.Function] = {}
-        self._cap = _IterationCap(nlp["x"].numel(), ng, 1)
+        self._nx = nlp["x"].numel()
+        self._cap = _IterationCap(self._nx, ng, 1)
 
     def run(
-        self, kind: str, cap: int | None, deadline: float, **args: Any
+        self, kind: str, cap: int | None, work: Work, **args: Any
     ) -> tuple[dict[str, Any], dict[str, Any]]:
-        """One solve, stopped on Ctrl-C (:func:`seatopt.interrupt.watching`).
+        """One solve within the work left, stopped on Ctrl-C
+        (:func:`seatopt.interrupt.watching`).
 
         Parameters
         ----------
@@ -193,9 +274,9 @@ class Ipopt:
         cap : int or None
             The most iterations, a multiple of ``_IterationCap.STEP``; None for the
             solver's own limit.
-        deadline : float
-            A :func:`time.process_time` time past which IPOPT stops (inf: none); the
-            solver built for ``kind`` keeps the CPU budget left at its build.
+        work : Work
+            The budget the solve draws on: it stops where the budget would run out,
+            and its iterations are charged to it.
         **args
             The solver's inputs: ``x0``, ``lbx``, ``ubx``, ``lbg``, ``ubg``, ``p``.
 
@@ -207,10 +288,17 @@ class Ipopt:
             IPOPT's statistics (``return_status``, ``iter_count``, ...).
         """
         if kind not in self._solvers:
-            opts = ipopt_options(kind, self._options, self._cap, deadline)
+            opts = ipopt_options(kind, self._options, self._cap)
+            if math.isfinite(work.seconds()):  # the run-away guard, within an iteration
+                opts["ipopt.max_cpu_time"] = work.seconds()
             self._solvers[kind] = ca.nlpsol("sizing", "ipopt", self._nlp, opts)
         solver = self._solvers[kind]
-        self._cap.arm(cap, deadline)
+        allowed = work.iterations(self._nx)
+        if allowed is not None:
+            cap = allowed if cap is None else min(cap, allowed)
+        self._cap.arm(cap, time.process_time() + work.seconds())
         with interrupt.watching():  # IPOPT stopped on Ctrl-C is not a failed solve
             sol = solver(**args)
-        return sol, dict(solver.stats())
+        stats = dict(solver.stats())
+        work.charge(stats["iter_count"], self._nx)
+        return sol, stats

@@ -7,7 +7,6 @@ exceeds is backed off, round after round until the answer verifies.
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import replace
 
 import numpy as np
@@ -22,7 +21,7 @@ from .exact import (
     same_start,
     violation,
 )
-from .ipopt import CONVERGED, NARROW_ITER
+from .ipopt import CONVERGED, NARROW_ITER, Work
 from .model import Free, Sizing, admissible, design_values, scaled
 from .nlp import NLP
 from .scenario import Scen, cuts_differ, scenarios
@@ -44,7 +43,7 @@ def from_start(
     exact0: list[Exact],
     max_rounds: int = 6,
     verbose: bool = False,
-    deadline: float = math.inf,
+    work: Work | None = None,
     cut: bool = False,
 ) -> dict | None:
     """One start: solve, verify, exchange timings and back off until verified.
@@ -52,8 +51,8 @@ def from_start(
     The first round falls back from IPOPT's warm start to a cold continuation (see
     :meth:`NLP.solve`); with ``cut`` the windows are cut at unloadings from the first
     round on (else from the first round that fails to verify on a run that unloads, see
-    :func:`seatopt.sizing.exact.run_windows`).  No round starts, and IPOPT stops, past
-    ``deadline``; the best candidate so far is kept.  Each round's design stays within
+    :func:`seatopt.sizing.exact.run_windows`).  No round starts, and IPOPT stops, once
+    ``work`` is spent; the best candidate so far is kept.  Each round's design stays within
     :data:`TRUST` of the round's start.
 
     Parameters
@@ -70,9 +69,9 @@ def from_start(
         The most rounds of solve and verify.
     verbose : bool
         Whether to print a line per round.
-    deadline : float
-        A :func:`time.process_time` time past which no round starts and IPOPT stops (see
-        :data:`seatopt.sizing.pipeline.TIME_BUDGET_S`).
+    work : Work, optional
+        The IPOPT work budget the rounds share (see
+        :data:`seatopt.sizing.pipeline.WORK_BUDGET`); None for no limit.
     cut : bool
         Whether to cut the runs' windows at unloadings from the first round on.
 
@@ -94,8 +93,9 @@ def from_start(
     method = problem.method
     fallback = True
     nlp = w = None
+    work = Work() if work is None else work
     for round_ in range(max_rounds):
-        if time.process_time() > deadline:
+        if work.spent():
             break
         if round_ == 1:
             # Later rounds start next to a solution: one that IPOPT cannot finish within
@@ -108,7 +108,7 @@ def from_start(
         else:
             box = (np.asarray(s0) - TRUST, np.asarray(s0) + TRUST)
             nlp = NLP(replace(problem, method=method), free, scens, backoff, None, box)
-            nlp.deadline = deadline
+            nlp.work = work
             w, stats = nlp.solve(nlp.guess(s0), fallback=fallback)
         cand = candidate(problem, free, nlp, w, stats)
         if not cand["verified"] and nlp.defers_narrow and stats["return_status"] in CONVERGED:

@@ -12,7 +12,7 @@ import casadi as ca
 import numpy as np
 
 from .assemble import assemble
-from .ipopt import CONVERGED, EPS, NARROW_CAP, NARROW_ITER, Ipopt
+from .ipopt import CONVERGED, EPS, NARROW_CAP, NARROW_ITER, Ipopt, Work
 from .model import Free, Sizing
 from .scenario import Scen, cuts_differ, relative_size, scenarios
 from .start import largest_defect, start_point
@@ -78,7 +78,7 @@ class NLP:
         nlp = {"x": self.w, "f": a.f, "g": a.g, "p": a.eps}
         self._ipopt = Ipopt(nlp, self.lbg.size, options or {})
         self.eps_final = EPS[0]  # the band of the last converged stage
-        self.deadline = math.inf  # a time.process_time() time past which IPOPT stops
+        self.work = Work()  # the budget IPOPT draws on (the local solves' share)
 
     def set_backoff(self, backoff: dict) -> None:
         """Tighten the limits in place; the NLP's structure, and so its solvers, stay.
@@ -195,7 +195,7 @@ class NLP:
         """One IPOPT solve from w0 at smoothing eps, stopped after ``cap`` iterations if
         given (else at the solver's own limit): (w, stats)."""
         bounds = dict(lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg)
-        sol, stats = self._ipopt.run(kind, cap, self.deadline, x0=w0, p=eps, **bounds)
+        sol, stats = self._ipopt.run(kind, cap, self.work, x0=w0, p=eps, **bounds)
         stats["lam_g"] = np.array(sol["lam_g"]).ravel()
         stats["lam_x"] = np.array(sol["lam_x"]).ravel()[: self.n_free]
         stats["f"] = float(sol["f"])

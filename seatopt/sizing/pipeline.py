@@ -17,7 +17,9 @@
    where nothing found passes the exact check.
 
 A problem whose load cases load several axes is solved axis by axis (the axes share no
-parameter, so the sub-problems' optima are the optimum).
+parameter, so the sub-problems' optima are the optimum).  Where the objective is the peak,
+the largest axis's, every axis is screened and descended first and the highest finished
+first; an axis whose exact design already lies below that answer needs no local solve.
 """
 
 from __future__ import annotations
@@ -34,20 +36,24 @@ from .basins import basins
 from .certify import INFEASIBLE, MARGIN, diagnosis, failed, relative_gain, result, unsolved
 from .corner import corner_optimum
 from .descent import along, descend, repair, toward
-from .exact import FEASIBLE, exact_row
+from .exact import FEASIBLE, Row, exact_row
+from .ipopt import Work
 from .local import better, from_start, near_optimum
-from .model import Sizing, SizingResult, design_values, free_variables, scaled
+from .model import Free, Sizing, SizingResult, design_values, free_variables, scaled
 from .nlp import relative_size
 from .screen import screen
 
 __all__ = ["solve"]
 
 
-TIME_BUDGET_S = 3.0
-"""CPU time (s, of this process) the local solves of one axis may take by default (IPOPT
-stops at it): the axes of a problem are independent sub-problems, each solved as if alone.
-CPU time, not wall time, so that a loaded machine (a Pareto sweep's other workers, a test
-run beside it) gives the answers an idle one does, only later."""
+WORK_BUDGET = 1.8e5
+"""IPOPT work (variable-iterations, :class:`seatopt.sizing.ipopt.Work`) the local solves of
+one axis may spend by default: the axes of a problem are independent sub-problems, each
+solved as if alone.  Counted in iterations, not seconds, so that the same problem gets the
+same answer on a loaded machine (a Pareto sweep's other workers, a test run beside it) as
+on an idle one; at this machine's rate an iteration of a 1,000-variable NLP takes 10-20 ms
+and the default about 3 s of CPU (``benchmarks/bench_random.py`` measures the solve
+times)."""
 
 
 def solve(
@@ -57,7 +63,7 @@ def solve(
     verbose: bool = False,
     start: dict | None = None,
     progress: Callable[[str], None] | None = None,
-    time_budget: float = TIME_BUDGET_S,
+    budget: float = WORK_BUDGET,
 ) -> SizingResult:
     """Size the seat: the design that minimises the objective within every limit.
 
@@ -82,9 +88,10 @@ def solve(
         free are ignored, missing ones take the middle of their bounds.
     progress : callable, optional
         Called with a line per stage (the command line prints them on a terminal).
-    time_budget : float
-        CPU time (s) the local solves of each axis may take; past it none starts and
-        IPOPT stops, and the answer is the best verified design so far.
+    budget : float
+        IPOPT work (variable-iterations) the local solves of each axis may spend; once
+        spent none starts and IPOPT stops, and the answer is the best verified design so
+        far.
 
     Returns
     -------
@@ -117,13 +124,38 @@ def solve(
     10.2 kN, peak 11.5 g
     """
     t_start = time.perf_counter()
-    if len({c.axis for c in problem.load_cases}) > 1:
-        parts = [
-            solve(sub, starts, max_rounds, verbose, start, progress, time_budget)
-            for sub in _axis_problems(problem)
-        ]
-        return _combine(problem, parts, t_start)
     say = progress or (lambda _line: None)
+    if len({c.axis for c in problem.load_cases}) > 1:
+        subs = _axis_problems(problem)
+        if problem.objective != "peak_g":
+            args = (starts, max_rounds, verbose, start, progress, budget)
+            return _combine(problem, [solve(sub, *args) for sub in subs], t_start)
+        # The peak is the largest axis's: explore every axis first and finish the one
+        # with the highest peak first, so that an axis whose exact design already lies
+        # below the peak another axis sets needs no local solve (see _finish).
+        explored = [_explore(sub, starts, start, say) for sub in subs]
+        order = sorted(range(len(subs)), key=lambda k: _peak_rank(explored[k][2]), reverse=True)
+        parts_by: dict[int, SizingResult] = {}
+        ceiling = None
+        for k in order:
+            free, first, rows = explored[k]
+            rounds = (starts, max_rounds, verbose, say, budget)
+            part = _finish(subs[k], free, first, rows, *rounds, ceiling)
+            parts_by[k] = part
+            if part.verified and part.objective and part.get("violation", 0.0) <= FEASIBLE:
+                value = part.objective["value"]
+                ceiling = value if ceiling is None else max(ceiling, value)
+        return _combine(problem, [parts_by[k] for k in range(len(subs))], t_start)
+    free, first, rows = _explore(problem, starts, start, say)
+    rounds = (starts, max_rounds, verbose, say, budget)
+    return _finish(problem, free, first, rows, *rounds, None, t_start)
+
+
+def _explore(
+    problem: Sizing, starts: int, start: dict | None, say
+) -> tuple[list[Free], Row | None, list[Row]]:
+    """The free parameters, the given start's exact row (or None) and the screened and
+    descended designs, ranked: (free, first, rows)."""
     free = free_variables(problem)
     first = None if start is None else exact_row(problem, free, scaled(free, start))
     rows = [] if (first is not None and starts <= 1) else screen(problem, free)
@@ -132,10 +164,48 @@ def solve(
         say(f"screen: {len(rows)} designs, {feasible} feasible, best {_fmt(problem, rows[0])}")
         rows = descend(problem, free, rows)
         say(f"descent: best {_fmt(problem, rows[0])}")
+    return free, first, rows
+
+
+def _peak_rank(rows) -> tuple:
+    """How high an axis's peak is likely to be, from its descended designs: an axis with
+    no feasible design first (it decides the status), then by the best design's peak."""
+    if not rows:
+        return (0, 0.0)
+    best = rows[0]
+    return (1, best.violation) if best.violation > FEASIBLE else (0, best.objective)
+
+
+def _finish(
+    problem: Sizing,
+    free,
+    first,
+    rows,
+    starts: int,
+    max_rounds: int,
+    verbose: bool,
+    say,
+    budget: float,
+    ceiling: float | None,
+    t_start: float | None = None,
+) -> SizingResult:
+    """The stages after the descent (basins, vertex, local solves, certify) of one axis.
+
+    ``ceiling``: the highest peak of the verified answers of the problem's other axes;
+    where this axis's best descended design holds at its true worst start more than
+    :data:`MARGIN` below it, that design is the answer and no local solve runs, since
+    the problem's peak is the largest axis's and a lower peak here cannot change it
+    (:func:`_combine`)."""
+    t_start = time.perf_counter() if t_start is None else t_start
     seeds = ([first] if first is not None else []) + basins(rows, starts)
     seeds = seeds[: max(starts, 1)]
     if not seeds:
         return failed(problem, "no design in the box could be simulated", t_start)
+    if ceiling is not None:
+        below = _below(problem, free, first, rows, ceiling)
+        if below is not None:
+            say(f"below the {ceiling:.5g} g another axis needs: no local solve")
+            return result(problem, free, below, rows, t_start, 0)
     if seeds[0].violation > FEASIBLE and any(a.peak_limit is not None for a in problem.axes):
         # Not even the best design found holds: ask the physical limit (two LPs per load
         # case) whether any seat at all could meet the tolerances.
@@ -147,7 +217,7 @@ def solve(
     if vertex is not None:
         say("vertex: every limit has slack and the objective rises into the box: optimal")
         return result(problem, free, _vertex_candidate(problem, free, vertex), rows, t_start, 0)
-    best = _local_solves(problem, free, seeds, max_rounds, verbose, say, time_budget)
+    best = _local_solves(problem, free, seeds, max_rounds, verbose, say, budget)
     exact = _best_exact(problem, free, rows)
     if best is not None and not best["verified"]:
         best = _repaired(problem, free, best, exact, rows) or best
@@ -170,9 +240,25 @@ def solve(
     return result(problem, free, best, rows, t_start, len(seeds))
 
 
+def _below(problem: Sizing, free, first, rows, ceiling: float) -> dict | None:
+    """The candidate of this axis's best design that holds at its true worst start with a
+    peak no higher than ``ceiling`` (g), or None."""
+    found = _best_exact(problem, free, rows) if rows else first
+    if found is None or found.violation > FEASIBLE:
+        return None
+    if found.objective >= ceiling * (1 - MARGIN):
+        return None  # it may set the problem's peak: it is solved
+    said = (
+        f"below the peak another axis needs ({ceiling:.5g} g), exact at the worst start: "
+        "the problem's peak is the largest axis's, so no local solve"
+    )
+    cand = unsolved(problem, free, found, said)
+    return {**cand, "verified": True, "below": ceiling}
+
+
 def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dict | None:
     """The best candidate of the local solves from ``seeds`` (every distinct basin, the
-    best first) within the time budget.  No basin is skipped for its start's objective: a
+    best first) within the work budget.  No basin is skipped for its start's objective: a
     local solve can gain far more in one basin than in another (on cargo 130 ft/s the
     second basin's start is worse and its optimum 0.18 % better).  The budget is for
     windows of one transcription and grows with the largest window's
@@ -180,12 +266,14 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
     does not grow with the number of windows, load cases or timings: over the randomized
     suite that made the slowest solves two to four times slower and changed two statuses
     of 60."""
-    budget *= max(relative_size(problem, seeds[0].exact), 1.0)
-    deadline = time.process_time() + budget
+    work = Work(budget * max(relative_size(problem, seeds[0].exact), 1.0))
     best, verdict = None, False
     for k, seed in enumerate(seeds):
-        if time.process_time() > deadline:
-            say(f"time budget of {budget:g} s spent: basins {k + 1} to {len(seeds)} not solved")
+        if work.spent():
+            say(
+                f"work budget of {work.limit:.3g} variable-iterations spent: basins {k + 1} "
+                f"to {len(seeds)} not solved"
+            )
             break
         if _outclassed(seed, best):
             say(
@@ -193,7 +281,7 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
                 f"{BASIN_GAP:.0%} above the answer"
             )
             continue
-        cand = from_start(problem, free, seed.s, seed.exact, max_rounds, verbose, deadline)
+        cand = from_start(problem, free, seed.s, seed.exact, max_rounds, verbose, work)
         if cand is None:
             continue
         say(f"local solve {k + 1} of {len(seeds)}: {_cand_text(problem, cand)}")
@@ -346,12 +434,27 @@ def _axis_problems(problem: Sizing) -> list[Sizing]:
 _RANK = ("optimal", "local", "unverified", "infeasible", "failed")
 
 
+def _part_status(problem: Sizing, part: SizingResult, parts: list[SizingResult]) -> str:
+    """An axis's share in the problem's status.  The peak of a problem is its largest
+    axis's, so an axis whose verified design holds with a peak more than :data:`MARGIN`
+    below another axis's cannot make the problem's answer better or worse: it counts as
+    ``optimal`` whatever its own optimality (it need only hold).  A mass adds every
+    axis's, and each counts as it is."""
+    if problem.objective != "peak_g" or not (part.verified and part.objective):
+        return part.status
+    if part.get("violation", 0.0) > FEASIBLE or part.status not in ("optimal", "local"):
+        return part.status
+    peaks = [p.objective["value"] for p in parts if p.objective]
+    below = part.objective["value"] < max(peaks) * (1 - MARGIN)
+    return "optimal" if below else part.status
+
+
 def _combine(problem: Sizing, parts: list[SizingResult], t_start: float) -> SizingResult:
     """The whole problem's result from its per-axis results (see :func:`_axis_problems`),
     load cases back in the problem's order."""
     import numpy as np
 
-    status = max((p.status for p in parts), key=_RANK.index)
+    status = max((_part_status(problem, p, parts) for p in parts), key=_RANK.index)
     axes = [a.name for a in problem.axes if a.name in {c.axis for c in problem.load_cases}]
     queues = {name: list(p.load_cases) for name, p in zip(axes, parts, strict=True)}
     cases = [queues[c.axis].pop(0) for c in problem.load_cases if queues[c.axis]]

@@ -371,9 +371,10 @@ def worst_case(
 
     Method: a dense sweep of each secondary's window (:meth:`Composite.secondary_window`)
     with a step no coarser than its width/16, then every local maximum of the sampled
-    figure within 1 % of the largest is refined by nested grids: 16 evenly spaced starts
-    across the two steps about it, the best of them the centre of the next bracket, a
-    sixteenth as wide, down to 1e-6 s.
+    figure within 1 % of the largest is refined within the two steps about it down to a
+    bracket of 1e-6 s: by golden-section search (one secondary; all maxima at once, one
+    batch of runs per step), by nested grids (several: evenly spaced starts across the
+    bracket, the best of them the centre of the next, narrower one).
 
     Why no maximum wider than the step is missed: let t* be a local maximum of the figure
     f(t) whose neighbourhood on which f rises to t* and falls after it reaches at least one
@@ -442,7 +443,8 @@ def worst_case(
     grid, step = ctx.grid(budget)
     res = ctx.run(grid)
     broke, bottomed = bool(np.any(res.broke)), bool(np.any(res.bottomed))
-    worst = {}
+    worst: dict[str, Worst] = {}
+    maxima: list[tuple[str, str, np.ndarray]] = []
     for name, field in zip(of, figures, strict=True):
         values = np.nan_to_num(getattr(res, field).ravel(), nan=-np.inf)
         if not np.isfinite(np.max(values)):
@@ -453,15 +455,30 @@ def worst_case(
             start = grid.reshape(-1, grid.shape[-1])[i]
             worst[name] = Worst(name, tuple(float(s) for s in start), float(values[i]), at)
             continue
-        cands = []
-        for idx in _local_maxima(values.reshape(grid.shape[:-1])):
-            t, f, extra = ctx.refine(grid[idx], step, field)
-            broke, bottomed = broke or extra[0], bottomed or extra[1]
-            cands.append((f, t))
-        f_best, t_best = max(cands, key=lambda c: c[0])
-        at = ctx.run(t_best[None, :])
-        worst[name] = Worst(name, tuple(float(s) for s in t_best), float(f_best), at.row(0))
-    return WorstCase(worst, broke, bottomed, tuple(step), ctx.runs)
+        peaks = _local_maxima(values.reshape(grid.shape[:-1]))
+        maxima.extend((name, field, grid[idx]) for idx in peaks)
+    if maxima:
+        found, seen = _refined(ctx, maxima, step)
+        broke, bottomed = broke or seen[0], bottomed or seen[1]
+        for name in dict.fromkeys(m[0] for m in maxima):
+            f_best, t_best = max((c for c in found if c[0] == name), key=lambda c: c[1])[1:]
+            at = ctx.run(t_best[None, :])
+            worst[name] = Worst(name, tuple(float(s) for s in t_best), float(f_best), at.row(0))
+    return WorstCase({f: worst[f] for f in of}, broke, bottomed, tuple(step), ctx.runs)
+
+
+def _refined(ctx: _Context, maxima: list, step: np.ndarray) -> tuple[list, tuple[bool, bool]]:
+    """Every sampled maximum (figure, field, start) refined: [(figure, value, start)] and
+    whether any run on the way broke or bottomed.  One secondary: golden-section search on
+    all maxima at once (:meth:`_Context.golden`); several: the nested grid per maximum."""
+    if ctx.windows.shape[0] == 1:
+        return ctx.golden(maxima, float(step[0]))
+    found, broke, bottomed = [], False, False
+    for name, field, centre in maxima:
+        t, f, extra = ctx.refine(centre, step, field)
+        broke, bottomed = broke or extra[0], bottomed or extra[1]
+        found.append((name, f, t))
+    return found, (broke, bottomed)
 
 
 def sweep(
@@ -591,6 +608,61 @@ class _Context:
         )
         shape = ((n_seats,) if every_seat else ()) + starts.shape[:-1]
         return _result(out, shape, np.full(n, self.g), self.dri)
+
+    def golden(self, maxima: list, step: float) -> tuple[list, tuple[bool, bool]]:
+        """Golden-section search of one secondary's start about each sampled maximum
+        (figure, field, start), all maxima in one batch of runs per step, down to a
+        bracket of _START_TOL: [(figure, value, start)] and whether any run broke or
+        bottomed.
+
+        Each bracket is the two sweep steps about its sample, clipped to the window; on
+        the unimodal stretch that the sweep's argument (:func:`worst_case`) gives it,
+        every step keeps the maximum inside while the bracket shrinks by the golden
+        ratio, so a bracket of 2Δ reaches 1e-6 s in log(2Δ/1e-6)/log(1.618) runs (18 at
+        Δ = 2 ms) instead of the nested grid's 16 per sevenfold cut.  The answer is the
+        best start sampled, the sweep's own included, within the final bracket of the
+        true maximum.
+        """
+        ratio = (math.sqrt(5.0) - 1.0) / 2.0
+        centre = np.array([float(m[2][0]) for m in maxima])
+        fields = [m[1] for m in maxima]
+        lo_w, hi_w = self.windows[0]
+        a, b = np.maximum(centre - step, lo_w), np.minimum(centre + step, hi_w)
+        x1, x2 = b - ratio * (b - a), a + ratio * (b - a)
+        seen = [False, False]
+
+        def values(t: np.ndarray) -> np.ndarray:
+            res = self.run(t[:, None])
+            seen[0] = seen[0] or bool(np.any(res.broke))
+            seen[1] = seen[1] or bool(np.any(res.bottomed))
+            figures = {f: getattr(res, f) for f in set(fields)}
+            # t holds the maxima's starts once or several times over, in order
+            vals = np.array([figures[fields[i % len(fields)]][i] for i in range(len(t))])
+            return np.nan_to_num(vals.astype(float), nan=-np.inf)
+
+        k = len(maxima)
+        first = values(np.concatenate([centre, x1, x2]))
+        best_t, best_f = centre.copy(), first[:k]
+        f1, f2 = first[k : 2 * k], first[2 * k :]
+        for t, f in ((x1, f1), (x2, f2)):
+            up = f > best_f
+            best_t, best_f = np.where(up, t, best_t), np.where(up, f, best_f)
+        while np.any(b - a > _START_TOL):
+            left = f1 >= f2  # the maximum lies in [a, x2]
+            b, a = np.where(left, x2, b), np.where(left, a, x1)
+            x1, x2, f1, f2 = (
+                np.where(left, b - ratio * (b - a), x2),
+                np.where(left, x1, a + ratio * (b - a)),
+                np.where(left, 0.0, f2),
+                np.where(left, f1, 0.0),
+            )
+            new = np.where(left, x1, x2)
+            f_new = values(new)
+            f1, f2 = np.where(left, f_new, f1), np.where(left, f2, f_new)
+            up = f_new > best_f
+            best_t, best_f = np.where(up, new, best_t), np.where(up, f_new, best_f)
+        found = [(m[0], float(best_f[i]), np.array([best_t[i]])) for i, m in enumerate(maxima)]
+        return found, (seen[0], seen[1])
 
     def refine(self, centre: np.ndarray, step: np.ndarray, field: str):
         """Nested grids about a sampled maximum down to _START_TOL: (starts, value,
