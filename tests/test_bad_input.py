@@ -308,6 +308,9 @@ CLI_CASES.update({
     "charts --out is a file": ("charts --out {tmp}/afile", ["--out", "is a file"]),
     "--dask local:0": (f"robust {SIZING_P} --dask local:0", ["--dask local:0", "1 to"]),
     "bound without --stroke or --peak": (f"bound {PLAIN_P}", ["--stroke", "--peak"]),
+    "bound --dt coarser than the pulse": (
+        f"bound {SIZING_P} --dt '1 s'", ["--dt", "'1 s'", "too coarse", "steps across it"]
+    ),
     "robust --resume without --out": (f"robust {SIZING_P} --resume", ["--resume", "--out"]),
 })  # fmt: skip
 

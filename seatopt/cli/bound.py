@@ -34,7 +34,11 @@ def register(subparsers: Any) -> None:
     p.add_argument(
         "--peak", help='allowed peak occupant deceleration, e.g. "20 g" (default: the axis\'s)'
     )
-    p.add_argument("--dt", default="1e-4 s", help="time step (default 0.1 ms)")
+    p.add_argument(
+        "--dt",
+        default="1e-4 s",
+        help="time step (default 0.1 ms; at most 1/20 of the shortest pulse)",
+    )
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.set_defaults(func=run)
 
@@ -91,6 +95,8 @@ def run(args: argparse.Namespace) -> int:
             peak: float | None = axis.peak_limit if P is None else P
             cases.append((case.name, case.pulse, kw, stroke, peak))
         title = sizing_problem.title
+    for _, pulse, _, _, _ in cases:
+        _check_step(dt, pulse, args)
     out: dict[str, Any] = {"problem": str(args.problem), "title": title, "load_cases": []}
     code = 0
     blocks = []
@@ -113,6 +119,29 @@ def run(args: argparse.Namespace) -> int:
         for k, v in rows:
             print(f"  {k:22s} {v}")
     return code
+
+
+STEPS_PER_PULSE = 20
+"""Time steps the bound's grid must put across the shortest pulse (a base pulse or a
+secondary): the optimum of the discrete program converges to the limit from above as the
+step shrinks, so a coarse step overstates the least peak, and what is printed is no longer
+a bound.  On Table I transport 80 ft/s (30 ms secondary) the least peak in 1 ft is 0.01 %
+high at a twentieth of the secondary (1.5 ms), 6 % at 50 ms and 70 % at 1 s."""
+
+
+def _check_step(dt: float, pulse: Pulse | None, args: argparse.Namespace) -> None:
+    """Refuse a ``--dt`` too coarse for ``pulse`` (:data:`STEPS_PER_PULSE`)."""
+    if pulse is None:
+        return
+    widths = [pulse.duration] + [s.width for s in getattr(pulse, "secondaries", ())]
+    shortest = min(w for w in widths if w > 0)
+    if dt > shortest / STEPS_PER_PULSE:
+        raise ValueError(
+            f"--dt: {args.dt!r} is too coarse for {args.problem}: its shortest pulse lasts "
+            f"{shortest * 1e3:.4g} ms, and the step must put at least {STEPS_PER_PULSE} "
+            f"steps across it (at most {shortest / STEPS_PER_PULSE:.3g} s), or the least "
+            "peak found is no longer a bound"
+        )
 
 
 def _bounds_of(
