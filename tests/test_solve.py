@@ -190,6 +190,28 @@ def test_the_work_budget_stops_ipopt_by_iterations_not_by_the_clock(monkeypatch)
     assert np.array_equal(np.array(slow["x"]), np.array(sol["x"]))
 
 
+def test_a_solve_that_leaves_the_feasible_set_it_reached_is_stopped():
+    """The rule of :data:`seatopt.sizing.ipopt.LEFT`, check by check (every STEP
+    iterations): a solve stops once its iterate, after meeting every constraint, lies
+    more than 1e-3 outside one at two checks in a row; an iterate that never met them (a
+    cold start working its way in) is never stopped, and one excursion that comes back is
+    forgiven.  g ≤ 1 is the constraint."""
+    from seatopt.sizing.ipopt import LEFT
+
+    bounds = (np.array([-np.inf]), np.array([1.0]))
+    inside, near, far = [1.0 - 1e-3], [1.0 + LEFT[0] / 2], [1.0 + 2 * LEFT[1]]
+
+    def stops(checks: list) -> list[bool]:
+        cap = _IterationCap(1, 1, 1)
+        cap.arm(None, math.inf, bounds)
+        return [cap._left(np.array(g)) for g in checks]
+
+    assert stops([inside, far, far]) == [False, False, True]
+    assert stops([near, far, inside, far, inside]) == [False] * 5
+    assert stops([far, far, far, far]) == [False] * 4
+    assert stops([far, inside, far, far]) == [False, False, False, True]
+
+
 def test_a_healthy_solve_is_not_stopped_by_the_run_away_guard():
     """The guard against solves whose linear algebra runs away (:meth:`Work.seconds`)
     allows more CPU per variable-iteration than any converged solve of the randomized

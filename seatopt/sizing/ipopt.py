@@ -13,6 +13,7 @@ import time
 from typing import Any
 
 import casadi as ca
+import numpy as np
 
 from .. import interrupt
 
@@ -149,15 +150,23 @@ class Work:
         self.used += float(iterations) * nx
 
 
+LEFT = (1e-8, 1e-3)
+"""A solve whose iterate met every constraint to the first (scaled) and then exceeds one by
+more than the second at two checks in a row (ten iterations apart) has left the optimum it
+was converging to: IPOPT's restoration phase after a step at a tiny barrier parameter,
+where MUMPS then meets a KKT matrix regularised by 1e16 and an iteration costs hundreds of
+milliseconds.  It is stopped; not converged, its answer is not used."""
+
+
 class _IterationCap(ca.Callback):
     """IPOPT's iteration callback, stopping a solve after the iterations it is armed with
     (:meth:`arm`): one solver then serves solves of different caps (the wide stage, and
     the narrow stage at :data:`NARROW_CAP` or :data:`NARROW_ITER`), where a solver per
     cap costs another IPOPT build (15-30 ms) for every NLP.  IPOPT then reports
     ``User_Requested_Stop``, which the driver treats as not converged.  It also stops a
-    solve that has run away (:meth:`Work.seconds`).  Called every
-    :attr:`STEP` iterations: every iteration cost 0.35 ms of Python (5 % of an
-    iteration at 60 intervals)."""
+    solve that has run away (:meth:`Work.seconds`), and one that has left the feasible set
+    it had reached (:data:`LEFT`).  Called every :attr:`STEP` iterations: every
+    iteration cost 0.35 ms of Python (5 % of an iteration at 60 intervals)."""
 
     STEP = 10
 
@@ -167,13 +176,17 @@ class _IterationCap(ca.Callback):
         self.limit: int | None = None
         self.count = 0
         self.guard = math.inf
+        self.bounds: tuple[np.ndarray, np.ndarray] | None = None
+        self.feasible = False  # an iterate seen so far met every constraint
+        self.outside = 0  # checks in a row since, far outside the constraints
         self.construct("iteration_cap", {})
 
-    def arm(self, limit: int | None, guard: float = math.inf) -> None:
+    def arm(self, limit: int | None, guard: float = math.inf, bounds=None) -> None:
         if limit is not None and limit % self.STEP:
             raise ValueError(f"iteration cap {limit} is not a multiple of {self.STEP}")
         # IPOPT calls back at iterations 0, STEP, 2 STEP, ...: count is the iteration.
         self.limit, self.count, self.guard = limit, -self.STEP, guard
+        self.bounds, self.feasible, self.outside = bounds, False, 0
 
     def get_n_in(self) -> int:
         return ca.nlpsol_n_out()
@@ -193,7 +206,26 @@ class _IterationCap(ca.Callback):
     def eval(self, arg):
         self.count += self.STEP
         ran_away = time.process_time() > self.guard  # see Work.seconds
-        return [float(ran_away or (self.limit is not None and self.count >= self.limit))]
+        return [float(ran_away or self._left(arg[2]) or self._capped())]
+
+    def _capped(self) -> bool:
+        return self.limit is not None and self.count >= self.limit
+
+    def _left(self, g) -> bool:
+        """Whether the iterate has stayed far outside the constraints (:data:`LEFT`) for
+        two checks in a row after an iterate that met them all."""
+        if self.bounds is None:
+            return False
+        g = np.asarray(g).ravel()
+        lo, hi = self.bounds
+        excess = float(np.max(np.maximum(g - hi, lo - g), initial=0.0))
+        if excess <= LEFT[0]:
+            self.feasible, self.outside = True, 0
+        elif self.feasible and excess > LEFT[1]:
+            self.outside += 1
+        else:
+            self.outside = 0
+        return self.outside >= 2
 
 
 def ipopt_options(kind: str, options: dict[str, Any], cap: _IterationCap) -> dict[str, Any]:
@@ -258,7 +290,7 @@ class Ipopt:
     def __init__(self, nlp: dict[str, ca.MX], ng: int, options: dict[str, Any]):
         self._nlp, self._options = nlp, options
         self._solvers: dict[str, ca.Function] = {}
-        self._nx = nlp["x"].numel()
+        self._nx, self._ng = nlp["x"].numel(), ng
         self._cap = _IterationCap(self._nx, ng, 1)
 
     def run(
@@ -296,9 +328,16 @@ class Ipopt:
         allowed = work.iterations(self._nx)
         if allowed is not None:
             cap = allowed if cap is None else min(cap, allowed)
-        self._cap.arm(cap, time.process_time() + work.seconds())
+        self._cap.arm(cap, time.process_time() + work.seconds(), self._bounds(args))
         with interrupt.watching():  # IPOPT stopped on Ctrl-C is not a failed solve
             sol = solver(**args)
         stats = dict(solver.stats())
         work.charge(stats["iter_count"], self._nx)
         return sol, stats
+
+    def _bounds(self, args: dict[str, Any]) -> tuple[np.ndarray, np.ndarray] | None:
+        """The constraints' bounds of a solve, one value per constraint (None if not given)."""
+        if "lbg" not in args or "ubg" not in args:
+            return None
+        lo, hi = (np.asarray(args[k], float).ravel() for k in ("lbg", "ubg"))
+        return np.broadcast_to(lo, (self._ng,)), np.broadcast_to(hi, (self._ng,))
