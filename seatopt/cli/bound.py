@@ -95,8 +95,8 @@ def run(args: argparse.Namespace) -> int:
             peak: float | None = axis.peak_limit if P is None else P
             cases.append((case.name, case.pulse, kw, stroke, peak))
         title = sizing_problem.title
-    for _, pulse, _, _, _ in cases:
-        _check_step(dt, pulse, args)
+    for name, pulse, _, _, _ in cases:
+        _check_step(dt, pulse, name, args)
     out: dict[str, Any] = {"problem": str(args.problem), "title": title, "load_cases": []}
     code = 0
     blocks = []
@@ -129,15 +129,18 @@ a bound.  On Table I transport 80 ft/s (30 ms secondary) the least peak in 1 ft 
 high at a twentieth of the secondary (1.5 ms), 6 % at 50 ms and 70 % at 1 s."""
 
 
-def _check_step(dt: float, pulse: Pulse | None, args: argparse.Namespace) -> None:
-    """Refuse a ``--dt`` too coarse for ``pulse`` (:data:`STEPS_PER_PULSE`)."""
+def _check_step(dt: float, pulse: Pulse | None, case: str, args: argparse.Namespace) -> None:
+    """Refuse a ``--dt`` too coarse for ``pulse``, load case ``case`` ("" for a plain
+    problem) (:data:`STEPS_PER_PULSE`)."""
     if pulse is None:
         return
     widths = [pulse.duration] + [s.width for s in getattr(pulse, "secondaries", ())]
     shortest = min(w for w in widths if w > 0)
     if dt > shortest / STEPS_PER_PULSE:
         raise ValueError(
-            f"--dt: {args.dt!r} is too coarse for {args.problem}: its shortest pulse lasts "
+            f"--dt: {args.dt!r} is too coarse for {args.problem}"
+            + (f", load case {case!r}" if case else "")
+            + f": its shortest pulse lasts "
             f"{shortest * 1e3:.4g} ms, and the step must put at least {STEPS_PER_PULSE} "
             f"steps across it (at most {shortest / STEPS_PER_PULSE:.3g} s), or the least "
             "peak found is no longer a bound"

@@ -67,10 +67,10 @@ _WARM = {
 
 
 PATHOLOGICAL_RATE = 3e-5
-"""CPU seconds per variable-iteration of a budget past which its solves have run away: over
-the randomized suite on this 2-core machine, converged IPOPT solves cost 14 µs per
-variable-iteration at the median and 32 µs at the most, solves lost in a long restoration
-phase up to 150 µs."""
+"""IPOPT's CPU seconds per variable-iteration of a budget past which its solves have run
+away: over the randomized suite on this 2-core machine, converged IPOPT solves cost 14 µs
+per variable-iteration at the median and 32 µs at the most, solves lost in a long
+restoration phase up to 150 µs."""
 
 
 class Work:
@@ -91,8 +91,7 @@ class Work:
     """
 
     def __init__(self, limit: float = math.inf):
-        self.limit, self.used = float(limit), 0.0
-        self._guard = time.process_time() + self.limit * PATHOLOGICAL_RATE
+        self.limit, self.used, self.cpu = float(limit), 0.0, 0.0
 
     def spent(self) -> bool:
         """Whether the budget is used up.
@@ -124,21 +123,21 @@ class Work:
         return whole * _IterationCap.STEP
 
     def seconds(self) -> float:
-        """The CPU time left before IPOPT is stopped regardless (inf: no limit): the whole
-        budget at :data:`PATHOLOGICAL_RATE`, counted from the budget's creation.  Only
-        solves whose linear algebra runs away (MUMPS reallocating for a KKT matrix
-        regularised by 1e16 in a long restoration phase) reach it, so that the answer of
-        a healthy solve does not depend on the machine's speed or load.
+        """IPOPT's CPU time left before it is stopped regardless (inf: no limit): the
+        whole budget at :data:`PATHOLOGICAL_RATE`, less the CPU time its solves have
+        taken.  Only solves whose linear algebra runs away (MUMPS reallocating for a KKT
+        matrix regularised by 1e16 in a long restoration phase) reach it, so that the
+        answer of a healthy solve does not depend on the machine's speed or load.
 
         Returns
         -------
         float
             Seconds of CPU time, at least 0.05.
         """
-        return max(self._guard - time.process_time(), 0.05)
+        return max(self.limit * PATHOLOGICAL_RATE - self.cpu, 0.05)
 
-    def charge(self, iterations: int, nx: int) -> None:
-        """Charge a solve's iterations of an NLP of ``nx`` variables.
+    def charge(self, iterations: int, nx: int, cpu: float = 0.0) -> None:
+        """Charge a solve's iterations of an NLP of ``nx`` variables and its CPU time.
 
         Parameters
         ----------
@@ -146,8 +145,11 @@ class Work:
             The iterations IPOPT took.
         nx : int
             The NLP's number of variables.
+        cpu : float
+            The CPU time (s) the solve took.
         """
         self.used += float(iterations) * nx
+        self.cpu += cpu
 
 
 LEFT = (1e-8, 1e-3)
@@ -328,11 +330,12 @@ class Ipopt:
         allowed = work.iterations(self._nx)
         if allowed is not None:
             cap = allowed if cap is None else min(cap, allowed)
-        self._cap.arm(cap, time.process_time() + work.seconds(), self._bounds(args))
+        t0 = time.process_time()
+        self._cap.arm(cap, t0 + work.seconds(), self._bounds(args))
         with interrupt.watching():  # IPOPT stopped on Ctrl-C is not a failed solve
             sol = solver(**args)
         stats = dict(solver.stats())
-        work.charge(stats["iter_count"], self._nx)
+        work.charge(stats["iter_count"], self._nx, time.process_time() - t0)
         return sol, stats
 
     def _bounds(self, args: dict[str, Any]) -> tuple[np.ndarray, np.ndarray] | None:
