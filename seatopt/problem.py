@@ -211,6 +211,8 @@ def _load(path: str | Path, model: type[_Model], build: Callable[[_Model], objec
         raise ProblemError(describe_errors(path, exc, data=data)) from None
     try:
         build(problem)
+    except ProblemError:
+        raise  # it names the file already
     except (ValueError, TypeError) as exc:
         raise ProblemError(f"{path}: {exc}") from None
     return problem
@@ -626,6 +628,11 @@ def _param(value: Any, key: str, where: str, mass: float) -> float | Var:
                 f"(got min = {value['min']!r}, max = {value['max']!r})"
             )
         init = None if "initial" not in value else one(value["initial"], ".initial")
+        if init is not None and not lo <= init <= hi:
+            raise ValueError(
+                f"{where}.{key}.initial: must lie within min and max (got initial = "
+                f"{value['initial']!r}, min = {value['min']!r}, max = {value['max']!r})"
+            )
         return Var(lo, hi, init)
     return one(value, "")
 
@@ -763,14 +770,15 @@ def build_sizing(problem: SizingProblem) -> Sizing:
         if lc.axis not in names:
             raise ValueError(f"load_cases[{i}].axis: {lc.axis!r} has no [axes.{lc.axis}] table")
         weight = (lc.axis == "vertical") if lc.weight is None else lc.weight
-        cases.append(
-            LoadCase(
-                lc.name,
-                lc.axis,
-                pulse_from_spec(lc.pulse, problem.source, where=f"load_cases[{i}].pulse"),
-                worst=lc.secondary == "worst",
-                weight=weight,
+        pulse = pulse_from_spec(lc.pulse, problem.source, where=f"load_cases[{i}].pulse")
+        if lc.secondary == "worst" and not getattr(pulse, "secondaries", ()):
+            raise ValueError(
+                f'load_cases[{i}].secondary: "worst" lets a secondary pulse start anywhere, '
+                "but this load case's pulse has none (give the pulse a secondary, or drop "
+                "the key)"
             )
+        cases.append(
+            LoadCase(lc.name, lc.axis, pulse, worst=lc.secondary == "worst", weight=weight)
         )
     for a in axes:  # an axis no load case loads has nothing to size it
         if not any(c.axis == a.name for c in cases):

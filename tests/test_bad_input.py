@@ -7,6 +7,7 @@ there as ``bad.csv`` and must also name that file.
 
 from __future__ import annotations
 
+import re
 import shlex
 
 import pytest
@@ -270,6 +271,7 @@ CLI_CASES = {
     "robust --workers 1000": (f"robust {SIZING_P} --workers 1000", ["--workers", "'1000'"]),
     "robust --workers 0": (f"robust {SIZING_P} --workers 0", ["--workers", "'0'"]),
     "robust --samples -5": (f"robust {SIZING_P} --samples -5", ["--samples", "'-5'"]),
+    "robust --seed -1": (f"robust {SIZING_P} --seed -1", ["--seed", "'-1'", "≥ 0"]),
     "fit-pulse --max-secondaries -1": (
         "fit-pulse {tmp}/r.csv --max-secondaries -1",
         ["--max-secondaries", "'-1'", "0 to 8"],
@@ -365,6 +367,7 @@ def test_a_bad_command_exits_2_with_one_clear_line(tmp_path, capsys, line, fragm
     last = err.strip().splitlines()[-1]
     for fragment in fragments:
         assert fragment in last, last
+    assert not re.search(r"(\S+\.toml): \1:", last), f"names its file twice: {last}"
 
 
 def test_a_fault_of_seatopt_exits_1_asking_for_a_report(capsys, monkeypatch):
@@ -428,6 +431,11 @@ SIZING_EDITS = {
         BOX,
         BOX.replace(" }", ', initial = "9 Hz" }'),
         ["strength.initial", "'9 Hz'"],
+    ),
+    "strength initial outside its bounds": (
+        BOX,
+        BOX.replace(" }", ', initial = "50 g" }'),
+        ["strength.initial", "'50 g'", "within min and max"],
     ),
     "frequency zero": (
         FN_BOX,
@@ -626,9 +634,20 @@ PLAIN_EDITS = {
 }
 
 
+CFR_P = "problems/min-peak-cfr25-562-test2.toml"
+CFR_EDITS = {
+    "worst timing of a pulse without a secondary": (
+        'axis = "longitudinal"\n',
+        'axis = "longitudinal"\nsecondary = "worst"\n',
+        ["load_cases[0].secondary", '"worst"', "has none"],
+    ),
+}
+
+
 def _edits():
     for verb, path, table in (
         ("solve", SIZING_P, SIZING_EDITS),
+        ("solve", CFR_P, CFR_EDITS),
         ("simulate", PLAIN_P, PLAIN_EDITS),
     ):
         for name, (old, new, fragments) in table.items():

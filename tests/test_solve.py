@@ -146,7 +146,7 @@ def test_iteration_cap_stops_ipopt_at_the_armed_iteration():
     p = ca.MX.sym("p")
     cap = _IterationCap(10, 1, 1)
     opts = {"ipopt.print_level": 0, "print_time": 0, "ipopt.sb": "yes"}
-    opts |= {"iteration_callback": cap, "iteration_callback_step": _IterationCap.STEP}
+    opts |= {"iteration_callback": cap, "iteration_callback_step": _IterationCap.EVERY}
     solver = ca.nlpsol("s", "ipopt", {"x": x, "f": f, "g": ca.sum1(x) + p, "p": p}, opts)
     cap.arm(None)
     sol = solver(x0=np.full(10, -1.2), lbg=-1e3, ubg=1e3, p=0.0)
@@ -170,22 +170,28 @@ def test_the_work_budget_stops_ipopt_by_iterations_not_by_the_clock(monkeypatch)
     """A work budget of W variable-iterations lets an n-variable NLP run W/n iterations
     (rounded down to the cap's STEP), charges what was used, and stops the next solve at
     once when it is spent.  The Rosenbrock function in 10 variables from -1.2 takes
-    IPOPT more than 20 iterations, so a budget of 25 iterations' work stops it at 20.
+    IPOPT more than 20 iterations, so a budget of 25 iterations' work stops it at 20;
+    the 50 variable-iterations left do not pay for one STEP of 10 iterations of that
+    NLP, so the budget counts as spent (no further solve is started for nothing), while
+    a budget of 30 iterations' work is not spent after those 20.
     The stop must not depend on the machine's speed: with the process clock running
     three times as fast (a machine three times slower, or loaded), the solve is the
     same, iterate for iterate; a budget in CPU seconds would stop it sooner."""
     args = dict(x0=np.full(10, -1.2), lbg=-1e3, ubg=1e3, p=0.0)
     work = Work(25 * 10)
-    sol, stats = _rosenbrock().run("warm", None, work, **args)
+    sol, stats = _rosenbrock().run(None, work, **args)
     assert stats["return_status"] == "User_Requested_Stop"
-    assert stats["iter_count"] == 20 and work.used == 200.0 and not work.spent()
-    _, again = _rosenbrock().run("warm", None, work, **args)
+    assert stats["iter_count"] == 20 and work.used == 200.0 and work.spent()
+    roomy = Work(30 * 10)
+    roomy.charge(20, 10)
+    assert not roomy.spent()
+    _, again = _rosenbrock().run(None, work, **args)
     assert again["iter_count"] == 0  # 50 variable-iterations left: not one STEP of 10
     import seatopt.sizing.ipopt as ipopt_module
 
     clock = ipopt_module.time.process_time
     monkeypatch.setattr(ipopt_module.time, "process_time", lambda: 3.0 * clock())
-    slow, slow_stats = _rosenbrock().run("warm", None, Work(25 * 10), **args)
+    slow, slow_stats = _rosenbrock().run(None, Work(25 * 10), **args)
     assert slow_stats["iter_count"] == 20
     assert np.array_equal(np.array(slow["x"]), np.array(sol["x"]))
 
@@ -212,16 +218,37 @@ def test_a_solve_that_leaves_the_feasible_set_it_reached_is_stopped():
     assert stops([far, inside, far, far]) == [False, False, False, True]
 
 
+def test_a_solve_with_one_run_away_iteration_is_stopped_after_it(monkeypatch):
+    """:data:`seatopt.sizing.ipopt.SLOW_ITERATION`: one iteration that costs more CPU per
+    variable than that (MUMPS reallocating inside a restoration phase) stops the solve at
+    the callback that follows it.  With the process clock jumping by 1 s during iteration
+    5 (10 variables: 3 ms would be enough), the Rosenbrock solve (more than 20 iterations
+    to converge) stops at iteration 5, not converged; on the true clock it converges."""
+    import seatopt.sizing.ipopt as ipopt_module
+
+    args = dict(x0=np.full(10, -1.2), lbg=-1e3, ubg=1e3, p=0.0)
+    ipopt = _rosenbrock()
+    real = ipopt_module.time.process_time
+    monkeypatch.setattr(
+        ipopt_module.time, "process_time", lambda: real() + (ipopt._cap.count >= 5)
+    )
+    _, stats = ipopt.run(None, Work(), **args)
+    assert stats["return_status"] == "User_Requested_Stop" and stats["iter_count"] == 5
+    monkeypatch.setattr(ipopt_module.time, "process_time", real)
+    _, stats = _rosenbrock().run(None, Work(), **args)
+    assert stats["return_status"] == "Solve_Succeeded" and stats["iter_count"] > 20
+
+
 def test_a_healthy_solve_is_not_stopped_by_the_run_away_guard():
     """The guard against solves whose linear algebra runs away (:meth:`Work.seconds`)
     allows more CPU per variable-iteration than any converged solve of the randomized
     suite took: an unbudgeted Rosenbrock solve and one with twenty times the work it
     needs converge alike (f = 0 at all ones), in the same iterations."""
     args = dict(x0=np.full(10, -1.2), lbg=-1e3, ubg=1e3, p=0.0)
-    free_sol, free_stats = _rosenbrock().run("cold", None, Work(), **args)
+    free_sol, free_stats = _rosenbrock().run(None, Work(), **args)
     assert free_stats["return_status"] == "Solve_Succeeded"
     need = free_stats["iter_count"] * 10
-    sol, stats = _rosenbrock().run("cold", None, Work(20 * need), **args)
+    sol, stats = _rosenbrock().run(None, Work(20 * need), **args)
     assert stats["return_status"] == "Solve_Succeeded"
     assert stats["iter_count"] == free_stats["iter_count"] and float(sol["f"]) < 1e-12
 

@@ -43,7 +43,9 @@ def register(subparsers: Any) -> None:
         default=None,
         help="number of samples (default: [robust] or 1000)",
     )
-    p.add_argument("--seed", type=int, default=None, help="random seed (default: [robust] or 1)")
+    p.add_argument(
+        "--seed", type=whole_number(0), default=None, help="random seed (default: [robust] or 1)"
+    )
     p.add_argument(
         "--design", help="result.json of seatopt solve --out (default: solve the problem)"
     )

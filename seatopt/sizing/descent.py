@@ -4,10 +4,14 @@ A screened design is a random point of the box: its objective says little about 
 it lies in, since the optimum usually sits on the edge of the feasible set (the least force
 that fits the stroke), which random points rarely touch.  Each of the best
 :data:`COUNT` screened designs is therefore moved by a compass search on the exact figures:
-each round tries a step of its current size along ± every free parameter, keeps the best
+each round tries a step of its current size along ± every free parameter, and a pattern
+move (Hooke and Jeeves) along the displacement of its last two moves, keeps the best
 move that improves the ranking (feasible with a lower objective, or less violation), and
 halves the step where none does; every candidate's trial designs go through the batch
 simulator together, and the worse half stops after the rounds of :data:`HALVING`.  The
+pattern move follows a ridge that no single parameter does: where the least mass needs
+the strength, the natural frequency and the break stroke to move together along the edge
+of the feasible set, the coordinate moves alone zig-zag and their steps halve away.  The
 descended designs rank the basins; the NLP finishes each.
 
 The screen and the descent read a worst-timing case's figures off a sweep of the
@@ -60,6 +64,8 @@ def descend(problem: Sizing, free: list[Free], rows: list[Row]) -> list[Row]:
     if not rows or not free:
         return rows
     current = list(rows[:COUNT])
+    before = [r.s for r in current]  # each candidate's design two moves back
+    last = [r.s for r in current]  # and one move back
     steps = np.full(len(current), _FIRST_STEP)
     n = len(free)
     moves = np.vstack([np.eye(n), -np.eye(n)])
@@ -70,22 +76,29 @@ def descend(problem: Sizing, free: list[Free], rows: list[Row]) -> list[Row]:
         active = [i for i in sorted(alive) if steps[i] > _LAST_STEP]
         if not active:
             break
-        trials = np.vstack(
-            [np.clip(current[i].s + steps[i] * moves, 0.0, 1.0) for i in active]
-        )
-        tried = evaluate(problem, free, trials)
+        blocks = [_trials(current[i].s, steps[i] * moves, before[i]) for i in active]
+        tried = evaluate(problem, free, np.vstack(blocks))
         by_point = {tuple(r.s): r for r in tried}
-        for k, i in enumerate(active):
-            block = trials[k * 2 * n : (k + 1) * 2 * n]
+        for block, i in zip(blocks, active, strict=True):
             options = [by_point[tuple(p)] for p in block if tuple(p) in by_point]
             best = min(options, key=lambda r: r.key, default=None)
             if best is not None and best.key < current[i].key:
+                before[i], last[i] = last[i], current[i].s
                 current[i] = best
             else:
                 steps[i] /= 2.0
     out = current + list(rows[COUNT:])
     out.sort(key=lambda r: r.key)
     return out
+
+
+def _trials(s: np.ndarray, moves: np.ndarray, before: np.ndarray) -> np.ndarray:
+    """A candidate's trial designs: ``s`` moved by each of ``moves``, and the pattern
+    move s + (s − ``before``) where the last two moves went somewhere, clipped to the
+    box."""
+    pattern = s + (s - before)
+    rows = [s + moves] if np.allclose(pattern, s) else [s + moves, pattern[None, :]]
+    return np.clip(np.vstack(rows), 0.0, 1.0)
 
 
 REPAIR_STEPS = 12  # bisections of the segment: 1/4096 of it

@@ -73,6 +73,14 @@ per variable-iteration at the median and 32 µs at the most, solves lost in a lo
 restoration phase up to 150 µs."""
 
 
+SLOW_ITERATION = 3e-4
+"""IPOPT's CPU seconds per variable in one iteration past which a solve has run away and is
+stopped: ten times the most per variable-iteration any converged solve of the randomized
+suite took on average (:data:`PATHOLOGICAL_RATE`).  Solves lost in a restoration phase
+where MUMPS reallocates for a KKT matrix regularised by 1e8 and more take seconds in one
+iteration."""
+
+
 class Work:
     """The IPOPT work a solve may spend, in variable-iterations: each iteration of an NLP
     with n variables costs n.
@@ -81,7 +89,7 @@ class Work:
     factorisation of its sparse KKT matrix), so this is a measure of the work done that
     does not depend on the machine or its load: the same problem gets the same answer
     on any machine, at any load, only sooner or later.  IPOPT is stopped (by the
-    iteration cap, checked every :attr:`_IterationCap.STEP` iterations) where the next
+    iteration cap, in whole :attr:`_IterationCap.STEP` iterations) where the next
     step would overdraw it.
 
     Parameters
@@ -92,16 +100,22 @@ class Work:
 
     def __init__(self, limit: float = math.inf):
         self.limit, self.used, self.cpu = float(limit), 0.0, 0.0
+        self.nx = 0  # the size of the NLP last charged
 
     def spent(self) -> bool:
-        """Whether the budget is used up.
+        """Whether the budget is used up: what is left would not pay for one check's
+        worth of iterations (``_IterationCap.STEP``) of the NLP last solved.  A solve
+        started then would run no iteration, and still cost its set-up (IPOPT's start,
+        the NLP's build, the exact check of its unchanged start) for nothing.
 
         Returns
         -------
         bool
-            True once the iterations charged reach the limit.
+            True once the iterations charged reach the limit, or so near it that the
+            last NLP could not run one check's worth.
         """
-        return self.used >= self.limit
+        left = self.limit - self.used
+        return left <= 0.0 or left < _IterationCap.STEP * self.nx
 
     def iterations(self, nx: int) -> int | None:
         """The iterations left for an NLP of ``nx`` variables, a multiple of the iteration
@@ -150,6 +164,7 @@ class Work:
         """
         self.used += float(iterations) * nx
         self.cpu += cpu
+        self.nx = nx
 
 
 LEFT = (1e-8, 1e-3)
@@ -166,11 +181,14 @@ class _IterationCap(ca.Callback):
     the narrow stage at :data:`NARROW_CAP` or :data:`NARROW_ITER`), where a solver per
     cap costs another IPOPT build (15-30 ms) for every NLP.  IPOPT then reports
     ``User_Requested_Stop``, which the driver treats as not converged.  It also stops a
-    solve that has run away (:meth:`Work.seconds`), and one that has left the feasible set
-    it had reached (:data:`LEFT`).  Called every :attr:`STEP` iterations: every
-    iteration cost 0.35 ms of Python (5 % of an iteration at 60 intervals)."""
+    solve that has run away (:meth:`Work.seconds`, :data:`SLOW_ITERATION`), and one that
+    has left the feasible set it had reached (:data:`LEFT`, checked every :attr:`STEP`
+    iterations).  Called every iteration, so that a run-away solve is stopped after its
+    first slow iteration, not after ten of them (each can take seconds); a call costs
+    about 30 µs, under 1 % of an iteration of the sizing NLPs."""
 
     STEP = 10
+    EVERY = 1  # IPOPT calls it every EVERY iterations
 
     def __init__(self, nx: int, ng: int, n_p: int):
         ca.Callback.__init__(self)
@@ -186,8 +204,9 @@ class _IterationCap(ca.Callback):
     def arm(self, limit: int | None, guard: float = math.inf, bounds=None) -> None:
         if limit is not None and limit % self.STEP:
             raise ValueError(f"iteration cap {limit} is not a multiple of {self.STEP}")
-        # IPOPT calls back at iterations 0, STEP, 2 STEP, ...: count is the iteration.
-        self.limit, self.count, self.guard = limit, -self.STEP, guard
+        # IPOPT calls back at iterations 0, EVERY, 2 EVERY, ...: count is the iteration.
+        self.limit, self.count, self.guard = limit, -self.EVERY, guard
+        self.clock = time.process_time()
         self.bounds, self.feasible, self.outside = bounds, False, 0
 
     def get_n_in(self) -> int:
@@ -206,9 +225,13 @@ class _IterationCap(ca.Callback):
         return ca.Sparsity.dense(self._sizes[ca.nlpsol_out(i)], 1)
 
     def eval(self, arg):
-        self.count += self.STEP
-        ran_away = time.process_time() > self.guard  # see Work.seconds
-        return [float(ran_away or self._left(arg[2]) or self._capped())]
+        self.count += self.EVERY
+        now, before = time.process_time(), self.clock
+        self.clock = now
+        slow = self.count > 0 and now - before > SLOW_ITERATION * self.EVERY * self._sizes["x"]
+        ran_away = now > self.guard or slow  # see Work.seconds
+        left = self.count % self.STEP == 0 and self._left(arg[2])
+        return [float(ran_away or left or self._capped())]
 
     def _capped(self) -> bool:
         return self.limit is not None and self.count >= self.limit
@@ -230,19 +253,17 @@ class _IterationCap(ca.Callback):
         return self.outside >= 2
 
 
-def ipopt_options(kind: str, options: dict[str, Any], cap: _IterationCap) -> dict[str, Any]:
+def ipopt_options(options: dict[str, Any], cap: _IterationCap) -> dict[str, Any]:
     """The options of the sizing NLP's IPOPT solver.
 
-    ``warm`` starts with a small barrier parameter at the given point (the start is an
-    exact trajectory of a good design: a large barrier would first push it far into the
-    interior and cost hundreds of iterations), and gives up after :data:`WARM_ITER`
-    iterations; ``cold`` is IPOPT's default adaptive barrier, the fallback, with 600.
-    Shorter caps (the narrow stage's) come from the iteration callback ``cap``.
+    It starts with a small barrier parameter at the given point (the start is an exact
+    trajectory of a good design, settled onto the NLP's model: a large barrier would first
+    push it far into the interior and cost hundreds of iterations), and gives up after
+    :data:`WARM_ITER` iterations.  Shorter caps (the narrow stage's, the work budget's)
+    come from the iteration callback ``cap``.
 
     Parameters
     ----------
-    kind : {"warm", "cold"}
-        The barrier strategy.
     options : dict
         Extra CasADi/IPOPT options, overriding these.
     cap : _IterationCap
@@ -264,19 +285,18 @@ def ipopt_options(kind: str, options: dict[str, Any], cap: _IterationCap) -> dic
         # budget is checked.  IPOPT's gradient scaling of the NLP is enough (the random
         # suite solves to the same optima without MUMPS's).
         "ipopt.mumps_scaling": 0,
-        "ipopt.max_iter": 600 if kind == "cold" else WARM_ITER,
-        **(_WARM if kind != "cold" else {"ipopt.mu_strategy": "adaptive"}),
+        "ipopt.max_iter": WARM_ITER,
+        **_WARM,
         **options,
         "iteration_callback": cap,
-        "iteration_callback_step": _IterationCap.STEP,
+        "iteration_callback_step": _IterationCap.EVERY,
     }
     return opts
 
 
 class Ipopt:
-    """IPOPT on one NLP: a solver per barrier strategy, built on first use and kept, all
-    sharing one iteration cap (:class:`_IterationCap`), so that a solve of any cap or
-    smoothing costs no rebuild.
+    """IPOPT on one NLP: its solver, built on first use and kept, with one iteration cap
+    (:class:`_IterationCap`), so that a solve of any cap or smoothing costs no rebuild.
 
     Parameters
     ----------
@@ -291,20 +311,18 @@ class Ipopt:
 
     def __init__(self, nlp: dict[str, ca.MX], ng: int, options: dict[str, Any]):
         self._nlp, self._options = nlp, options
-        self._solvers: dict[str, ca.Function] = {}
+        self._solver: ca.Function | None = None
         self._nx, self._ng = nlp["x"].numel(), ng
         self._cap = _IterationCap(self._nx, ng, 1)
 
     def run(
-        self, kind: str, cap: int | None, work: Work, **args: Any
+        self, cap: int | None, work: Work, **args: Any
     ) -> tuple[dict[str, Any], dict[str, Any]]:
         """One solve within the work left, stopped on Ctrl-C
         (:func:`seatopt.interrupt.watching`).
 
         Parameters
         ----------
-        kind : {"warm", "cold"}
-            The barrier strategy (:func:`ipopt_options`).
         cap : int or None
             The most iterations, a multiple of ``_IterationCap.STEP``; None for the
             solver's own limit.
@@ -321,12 +339,12 @@ class Ipopt:
         stats : dict
             IPOPT's statistics (``return_status``, ``iter_count``, ...).
         """
-        if kind not in self._solvers:
-            opts = ipopt_options(kind, self._options, self._cap)
+        if self._solver is None:
+            opts = ipopt_options(self._options, self._cap)
             if math.isfinite(work.seconds()):  # the run-away guard, within an iteration
                 opts["ipopt.max_cpu_time"] = work.seconds()
-            self._solvers[kind] = ca.nlpsol("sizing", "ipopt", self._nlp, opts)
-        solver = self._solvers[kind]
+            self._solver = ca.nlpsol("sizing", "ipopt", self._nlp, opts)
+        solver = self._solver
         allowed = work.iterations(self._nx)
         if allowed is not None:
             cap = allowed if cap is None else min(cap, allowed)

@@ -48,12 +48,11 @@ def from_start(
 ) -> dict | None:
     """One start: solve, verify, exchange timings and back off until verified.
 
-    The first round falls back from IPOPT's warm start to a cold continuation (see
-    :meth:`NLP.solve`); with ``cut`` the windows are cut at unloadings from the first
-    round on (else from the first round that fails to verify on a run that unloads, see
+    With ``cut`` the windows are cut at unloadings from the first round on (else from
+    the first round that fails to verify on a run that unloads, see
     :func:`seatopt.sizing.exact.run_windows`).  No round starts, and IPOPT stops, once
-    ``work`` is spent; the best candidate so far is kept.  Each round's design stays within
-    :data:`TRUST` of the round's start.
+    ``work`` is spent; the best candidate so far is kept.  Each round's design stays
+    within :data:`TRUST` of the round's start.
 
     Parameters
     ----------
@@ -91,25 +90,20 @@ def from_start(
         cut, scens = True, scenarios(problem, exact0, cut=True)
     best = near = None
     method = problem.method
-    fallback = True
     nlp = w = None
     work = Work() if work is None else work
-    for round_ in range(max_rounds):
+    for _ in range(max_rounds):
         if work.spent():
             break
-        if round_ == 1:
-            # Later rounds start next to a solution: one that IPOPT cannot finish within
-            # its warm cap is not worth a cold restart (it is kept only if better).
-            fallback = False
         if nlp is not None and w is not None:
             # Only a limit moved: the same NLP, from its own last solution.
             nlp.set_backoff(backoff)
-            w, stats = nlp.solve(w, fallback=False)
+            w, stats = nlp.solve(w)
         else:
             box = (np.asarray(s0) - TRUST, np.asarray(s0) + TRUST)
             nlp = NLP(replace(problem, method=method), free, scens, backoff, None, box)
             nlp.work = work
-            w, stats = nlp.solve(nlp.guess(s0), fallback=fallback)
+            w, stats = nlp.solve(nlp.guess(s0))
         cand = candidate(problem, free, nlp, w, stats)
         if not cand["verified"] and nlp.defers_narrow and stats["return_status"] in CONVERGED:
             fine = nlp.narrow(w, NARROW_ITER)  # the wide band's own error may be what failed
@@ -256,7 +250,7 @@ def _polished(problem: Sizing, free: list[Free], best: dict, verbose: bool):
     nlp = NLP(old.problem, free, scens, backoff, options, box)
     w = nlp.guess(best["s"])
     for _ in range(3):  # the exact run may exceed a limit by the finer error: back off
-        w, stats = nlp.solve(w, fallback=False)
+        w, stats = nlp.solve(w)
         cand = candidate(problem, free, nlp, w, stats)
         if cand["verified"] or not _back_off(problem, cand["exact"], backoff):
             break

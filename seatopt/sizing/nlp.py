@@ -116,21 +116,23 @@ class NLP:
         """The largest scaled defect of trajectory k at w."""
         return largest_defect(self._assembly, w, eps, k)
 
-    def solve(self, w0: np.ndarray, fallback: bool = True) -> tuple[np.ndarray, dict]:
+    def solve(self, w0: np.ndarray) -> tuple[np.ndarray, dict]:
         """Solve from a start: the wide band, then the narrow one.
 
-        The wide band (ε = 5e-3) is solved with the warm-start barrier; if IPOPT does not
-        converge (and ``fallback``), by continuation ε = 0.05 → 5e-3 with the default
-        adaptive barrier.  A converged solve then takes the narrow stage (:meth:`narrow`,
-        ε = 1e-4), except for a probe, a sequence's windows (deferred, see
-        :attr:`defers_narrow`) and windows cut at an unloading.
+        The wide band (ε = 5e-3) is solved from the start with a small barrier parameter
+        (:func:`seatopt.sizing.ipopt.ipopt_options`).  A solve that does not converge is
+        not retried from a cold start with IPOPT's adaptive barrier and a continuation in
+        ε: over the randomized suite such retries converged in 4 of 34 solves, changed
+        no answer of a problem with a feasible seat, and took a quarter of IPOPT's
+        time.
+        A converged solve then takes the narrow stage (:meth:`narrow`, ε = 1e-4),
+        except for a probe, a sequence's windows (deferred, see :attr:`defers_narrow`)
+        and windows cut at an unloading.
 
         Parameters
         ----------
         w0 : ndarray
             The start (:meth:`guess`, or a previous solution of this NLP).
-        fallback : bool
-            Whether a wide solve that fails is retried from a cold start.
 
         Returns
         -------
@@ -141,10 +143,7 @@ class NLP:
             objective ``f`` and the multipliers ``lam_g`` of the constraints and
             ``lam_x`` of the design's bounds.
         """
-        w, stats = self._run("warm", w0, EPS[0])
-        if fallback and stats["return_status"] not in CONVERGED:
-            w, _ = self._run("cold", w0, 0.05)
-            w, stats = self._run("cold", w, EPS[0])
+        w, stats = self._run(w0, EPS[0])
         # Windows cut at unloadings (see run_windows) start on a kink of the memory law,
         # where the narrow band costs IPOPT 50-90 iterations instead of 10-20.  Measured on
         # transport 50 and 130 ft/s: 2.2 s of 3.5 s of IPOPT, for 0.005 % of objective.
@@ -177,7 +176,9 @@ class NLP:
             IPOPT does not converge within ``cap``.
         """
         cap = NARROW_CAP if cap is None else cap
-        w_fine, fine = self._run("warm", w, EPS[1], cap)
+        if self.work.spent():
+            return None
+        w_fine, fine = self._run(w, EPS[1], cap)
         if fine["return_status"] not in CONVERGED:
             return None
         self.eps_final = EPS[1]
@@ -189,13 +190,11 @@ class NLP:
         sequence = any(sc.sequence for sc in self.scens)
         return sequence and not self.probe and self.eps_final == EPS[0]
 
-    def _run(
-        self, kind: str, w0: np.ndarray, eps: float, cap: int | None = None
-    ) -> tuple[np.ndarray, dict]:
+    def _run(self, w0: np.ndarray, eps: float, cap: int | None = None) -> tuple[np.ndarray, dict]:
         """One IPOPT solve from w0 at smoothing eps, stopped after ``cap`` iterations if
         given (else at the solver's own limit): (w, stats)."""
         bounds = dict(lbx=self.lbw, ubx=self.ubw, lbg=self.lbg, ubg=self.ubg)
-        sol, stats = self._ipopt.run(kind, cap, self.work, x0=w0, p=eps, **bounds)
+        sol, stats = self._ipopt.run(cap, self.work, x0=w0, p=eps, **bounds)
         stats["lam_g"] = np.array(sol["lam_g"]).ravel()
         stats["lam_x"] = np.array(sol["lam_x"]).ravel()[: self.n_free]
         stats["f"] = float(sol["f"])
