@@ -41,7 +41,7 @@ from .fileformat import (
     read_toml,
 )
 from .physics import pulses, seats
-from .physics.plausible import check_mass, check_pulse
+from .physics.plausible import check_mass, check_pulse, check_seat_value
 from .physics.units import G0, parse
 
 if TYPE_CHECKING:  # the sizing package imports CasADi: only the type checker needs it here
@@ -361,6 +361,11 @@ def pulse_from_spec(
 
 def _pulse(p: PulseSpec, source: str, g: float) -> pulses.Pulse:
     if p.kind == "table_i":
+        if p.column is not None and p.delta_v is not None:
+            raise ValueError(
+                "pulse.column: give the Table I column or delta_v, not both "
+                f"(got column = {p.column}, delta_v = {p.delta_v:g} m/s)"
+            )
         column = (
             p.column
             if p.column is not None
@@ -399,6 +404,13 @@ def _pulse(p: PulseSpec, source: str, g: float) -> pulses.Pulse:
         base = pulses.triangle(peak, rise, delta_v)
     if not p.secondary:
         return base
+    end = base.start + base.duration
+    for k, sec in enumerate(p.secondary):
+        if sec.start >= end:
+            raise ValueError(
+                f"pulse.secondary[{k}].start: {sec.start:g} s is not before the base pulse "
+                f"ends ({end:g} s): a secondary pulse rides on the base pulse"
+            )
     return pulses.composite(
         base, *(pulses.HalfSine(s.peak, s.duration, s.start) for s in p.secondary)
     )
@@ -612,6 +624,7 @@ def _param(value: Any, key: str, where: str, mass: float) -> float | Var:
             number = parse(v, dim, name)
         if not (math.isfinite(number) and number > 0):  # every seat parameter is a size
             raise ValueError(f"{name}: must be positive and finite (got {v!r})")
+        check_seat_value(dim, number, mass, f"{name} = {v!r}")
         return number
 
     if isinstance(value, dict):

@@ -264,6 +264,10 @@ CLI_CASES = {
     "report --out is a file": (f"report {SIZING_P} --out {{tmp}}/afile", ["--out", "is a file"]),
     "design-chart --out is a file": (f"design-chart {SIZING_P} --out {{tmp}}/afile", ["--out"]),
     "fit-pulse --out is a folder": ("fit-pulse {tmp}/r.csv --out {tmp}", ["--out", "is a folder"]),
+    "fit-pulse --plot is a folder": (
+        "fit-pulse {tmp}/r.csv --out {tmp}/f.toml --plot {tmp}",
+        ["--plot", "is a folder"],
+    ),
     "pareto --points 0": (f"pareto {SIZING_P} --points 0", ["--points", "'0'", "from 2 to"]),
     "pareto --points huge": (f"pareto {SIZING_P} --points 1000000000", ["--points", "2 to 200"]),
     "pareto --points word": (f"pareto {SIZING_P} --points many", ["--points", "'many'"]),
@@ -431,6 +435,16 @@ SIZING_EDITS = {
         BOX,
         BOX.replace(" }", ', initial = "9 Hz" }'),
         ["strength.initial", "'9 Hz'"],
+    ),
+    "strength max of 1e300 N": (
+        BOX,
+        BOX.replace('"40 g"', '"1e300 N"'),
+        ["strength.max", "1e300 N", "1000 g of the occupant"],
+    ),
+    "frequency max of a megahertz": (
+        FN_BOX,
+        FN_BOX.replace('"30 Hz"', '"1 MHz"'),
+        ["natural_frequency.max", "1 MHz", "1000 Hz"],
     ),
     "strength initial outside its bounds": (
         BOX,
@@ -628,6 +642,11 @@ PLAIN_EDITS = {
         ["seat.strength"],
     ),
     "pulse missing": ("[pulse]", "[pulses]", ["pulses", "unknown key"]),
+    "pulse column beside delta_v": (
+        'delta_v = "80 ft/s"',
+        'delta_v = "80 ft/s"\ncolumn = 50',
+        ["pulse.column", "not both"],
+    ),
     "pulse column 100": ('delta_v = "80 ft/s"', 'delta_v = "100 ft/s"', ["pulse", "100"]),
     "occupant in grams": ('mass = "200 lb"', 'mass = "200 g"', ["occupant.mass", "1000 kg"]),
     "t_end negative": ("[occupant]", 't_end = "-1 s"\n[occupant]', ["t_end", "'-1 s'"]),
@@ -643,11 +662,21 @@ CFR_EDITS = {
     ),
 }
 
+WORKED_P = "problems/min-peak-worked-example.toml"
+WORKED_EDITS = {
+    "secondary after its base pulse ends": (
+        'duration = "0.03 s" }',
+        'duration = "0.03 s", start = "1 s" }',
+        ["load_cases[0].pulse.secondary[0].start", "1 s", "rides on the base"],
+    ),
+}
+
 
 def _edits():
     for verb, path, table in (
         ("solve", SIZING_P, SIZING_EDITS),
         ("solve", CFR_P, CFR_EDITS),
+        ("solve", WORKED_P, WORKED_EDITS),
         ("simulate", PLAIN_P, PLAIN_EDITS),
     ):
         for name, (old, new, fragments) in table.items():

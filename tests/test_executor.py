@@ -288,6 +288,16 @@ def test_corrupt_middle_line_is_an_error(tmp_path):
         Checkpoint(path).load()
 
 
+def test_a_binary_file_is_refused_naming_it(tmp_path):
+    """A checkpoint that is not text at all (another program's file given as --out) is
+    refused naming the file and the first byte that is not UTF-8, not with a bare decode
+    error."""
+    path = tmp_path / "points.jsonl"
+    path.write_bytes(b'{"key": "a", "result": 1}\n\x89PNG\r\n\x1a\n')
+    with pytest.raises(CheckpointError, match=r"points.jsonl: not a checkpoint \(byte 0x89"):
+        Checkpoint(path).load()
+
+
 def test_unserialisable_result_names_the_point(tmp_path):
     with pytest.raises(TypeError, match="result of point 'p' is not JSON-serialisable"):
         Checkpoint(tmp_path / "c.jsonl").add("p", object())

@@ -336,3 +336,23 @@ def test_a_later_basin_close_to_the_answer_is_still_solved():
     result = solve(replace(sizing, load_cases=(linear,)))
     assert result.status == "optimal" and result.verified
     assert 11.031815 * (1 - 1e-4) <= result.objective["value"] <= 11.031815 * 1.001
+
+
+def test_a_box_whose_every_design_the_force_law_refuses_says_why():
+    """A hardening above every stiffness of the box (1e12 N/m against a 15 Hz seat's
+    stiffness of about 8e5 N/m) makes every design one the elastic–plastic law refuses:
+    the result is ``failed`` and its message gives the law's own rule (hardening must be
+    below the stiffness), the key a user must change, not only that nothing could be
+    simulated."""
+    seat = Axis(
+        "forward",
+        "elastic-plastic",
+        {"strength": Var(2000.0, 40000.0), "natural_frequency": 15.0},
+        stroke_limit=0.3,
+        hardening=1e12,
+    )
+    crash = LoadCase("crash", "forward", pulses.half_sine("20 g", "100 ms"))
+    result = solve(Sizing(axes=(seat,), load_cases=(crash,)))
+    assert result.status == "failed"
+    assert "no design in the box could be simulated" in result.message
+    assert "hardening" in result.message and "must be below k" in result.message

@@ -45,23 +45,23 @@ def _parser(verb: str | None = None) -> argparse.ArgumentParser:
     return ap
 
 
-def _check_out(verb: str, out: str) -> None:
+def _check_out(out: str, is_file: bool, flag: str = "--out") -> None:
     """Refuse an output path that cannot be written, before any work and without creating
     anything: a folder that is a file (or the reverse), or one under a file or a folder
     without write permission."""
     from ..problem import ProblemError
 
     path = Path(out)
-    folder = path.parent if verb in _OUT_IS_FILE else path
-    if verb in _OUT_IS_FILE and path.is_dir():
-        raise ProblemError(f"--out {out}: is a folder; give the file to write")
+    folder = path.parent if is_file else path
+    if is_file and path.is_dir():
+        raise ProblemError(f"{flag} {out}: is a folder; give the file to write")
     there = folder
     while not there.exists() and there != there.parent:
         there = there.parent
     if not there.is_dir():
-        raise ProblemError(f"--out {out}: {there} is a file; give a folder to write into")
+        raise ProblemError(f"{flag} {out}: {there} is a file; give a folder to write into")
     if not os.access(there, os.W_OK | os.X_OK):
-        raise ProblemError(f"--out {out}: no permission to write into {there}")
+        raise ProblemError(f"{flag} {out}: no permission to write into {there}")
 
 
 def _internal_error(exc: BaseException, debug: bool) -> int:
@@ -106,7 +106,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     try:
         if getattr(args, "out", None):
-            _check_out(args.verb, args.out)
+            _check_out(args.out, args.verb in _OUT_IS_FILE)
+        if getattr(args, "plot", None):
+            _check_out(args.plot, True, "--plot")
         return args.func(args)
     except KeyboardInterrupt:
         # A sweep keeps its finished points (its checkpoint); a single solve has none.

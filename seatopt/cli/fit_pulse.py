@@ -36,7 +36,7 @@ def register(subparsers: Any) -> None:
         help=f"most secondaries tried (0 to {MAX_SECONDARIES})",
     )
     p.add_argument("--out", help="write the [pulse] table here (and a PNG beside it)")
-    p.add_argument("--plot", help="PNG path (default: --out with .png)")
+    p.add_argument("--plot", help="PNG path (default: --out with .png; none without --out)")
     p.add_argument("--json", action="store_true", help="print the result as JSON")
     p.set_defaults(func=run)
 
@@ -65,9 +65,11 @@ def run(args: argparse.Namespace) -> int:
         return 2
     text = fit.to_toml()
     if args.out:
-        out = Path(args.out)
-        write_atomic(out, text)
-        png = Path(args.plot) if args.plot else out.with_suffix(".png")
+        write_atomic(Path(args.out), text)
+    png = Path(args.plot) if args.plot else None
+    if png is None and args.out:
+        png = Path(args.out).with_suffix(".png")
+    if png is not None:
         save_figure(plot_fit(fit), png)
     summary = {
         "record": str(args.record),

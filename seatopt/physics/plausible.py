@@ -12,7 +12,15 @@ import math
 
 from .units import G0
 
-__all__ = ["MASS_RANGE_KG", "MAX_DELTA_V", "MAX_PEAK_G", "check_mass", "check_pulse"]
+__all__ = [
+    "MASS_RANGE_KG",
+    "MAX_DELTA_V",
+    "MAX_PEAK_G",
+    "MAX_SEAT",
+    "check_mass",
+    "check_pulse",
+    "check_seat_value",
+]
 
 MASS_RANGE_KG = (1.0, 1000.0)
 """The occupant (or item of mass) a seat restrains, kg."""
@@ -22,6 +30,13 @@ MAX_DELTA_V = 200.0
 
 MAX_PEAK_G = 1000.0
 """The largest floor deceleration of a pulse, in g."""
+
+MAX_SEAT = {"force": 1000.0, "frequency": 1000.0, "length": 10.0}
+"""The largest seat parameter of each kind: a force (strength, plateau, preload, crush
+force) in g of the occupant, as hard as the hardest pulse (:data:`MAX_PEAK_G`); a natural
+frequency in Hz (seats lie at 3-50 Hz, a rigid mount near 100 Hz); a stroke in m."""
+
+_SEAT_UNIT = {"force": "g of the occupant", "frequency": "Hz", "length": "m"}
 
 
 def check_mass(mass: float, where: str) -> None:
@@ -98,4 +113,31 @@ def check_pulse(pulse, where: str, crash: bool = True) -> None:
         raise ValueError(
             f"{where}: pulse velocity change {dv:.4g} m/s is not positive: decelerations are "
             "positive in seatopt (a record mostly below zero has its sign flipped)"
+        )
+
+
+def check_seat_value(kind: str, value: float, mass: float, where: str) -> None:
+    """Refuse a seat parameter above :data:`MAX_SEAT` for its kind.
+
+    Parameters
+    ----------
+    kind : {"force", "frequency", "length"}
+        The parameter's kind.
+    value : float
+        The value, SI (N, Hz, m).
+    mass : float
+        The occupant mass (kg), the measure of a force in g.
+    where : str
+        The key that gave the value (and the value as written), prefixed to the message.
+
+    Raises
+    ------
+    ValueError
+        If ``value`` exceeds the kind's limit; the message gives it in the limit's unit.
+    """
+    shown = value / (G0 * mass) if kind == "force" else value
+    if shown > MAX_SEAT[kind]:
+        unit = _SEAT_UNIT[kind]
+        raise ValueError(
+            f"{where}: {shown:.4g} {unit} exceeds {MAX_SEAT[kind]:g} {unit}: check its unit"
         )

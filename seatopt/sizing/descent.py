@@ -4,15 +4,15 @@ A screened design is a random point of the box: its objective says little about 
 it lies in, since the optimum usually sits on the edge of the feasible set (the least force
 that fits the stroke), which random points rarely touch.  Each of the best
 :data:`COUNT` screened designs is therefore moved by a compass search on the exact figures:
-each round tries a step of its current size along ± every free parameter, and a pattern
-move (Hooke and Jeeves) along the displacement of its last two moves, keeps the best
-move that improves the ranking (feasible with a lower objective, or less violation), and
-halves the step where none does; every candidate's trial designs go through the batch
-simulator together, and the worse half stops after the rounds of :data:`HALVING`.  The
-pattern move follows a ridge that no single parameter does: where the least mass needs
-the strength, the natural frequency and the break stroke to move together along the edge
-of the feasible set, the coordinate moves alone zig-zag and their steps halve away.  The
-descended designs rank the basins; the NLP finishes each.
+each round tries a step of its current size along ± every free parameter, and (with two
+or more) a pattern move (Hooke and Jeeves) along the displacement of its last two moves,
+keeps the best move that improves the ranking (feasible with a lower objective, or less
+violation), and halves the step where none does; every candidate's trial designs go
+through the batch simulator together, and the worse half stops after the rounds of
+:data:`HALVING`.  The pattern move follows a ridge that no single parameter does: where
+the least mass needs the strength, the natural frequency and the break stroke to move
+together along the edge of the feasible set, the coordinate moves alone zig-zag and their
+steps halve away.  The descended designs rank the basins; the NLP finishes each.
 
 The screen and the descent read a worst-timing case's figures off a sweep of the
 secondary's start (:data:`seatopt.sizing.screen.SCREEN_STEP`), so a descended design on
@@ -94,11 +94,13 @@ def descend(problem: Sizing, free: list[Free], rows: list[Row]) -> list[Row]:
 
 def _trials(s: np.ndarray, moves: np.ndarray, before: np.ndarray) -> np.ndarray:
     """A candidate's trial designs: ``s`` moved by each of ``moves``, and the pattern
-    move s + (s − ``before``) where the last two moves went somewhere, clipped to the
+    move s + (s − ``before``) where the last two moves went somewhere and there are two
+    parameters or more (along one, the moves themselves follow the line), clipped to the
     box."""
     pattern = s + (s - before)
-    rows = [s + moves] if np.allclose(pattern, s) else [s + moves, pattern[None, :]]
-    return np.clip(np.vstack(rows), 0.0, 1.0)
+    if s.size < 2 or np.allclose(pattern, s):
+        return np.clip(s + moves, 0.0, 1.0)
+    return np.clip(np.vstack([s + moves, pattern[None, :]]), 0.0, 1.0)
 
 
 REPAIR_STEPS = 12  # bisections of the segment: 1/4096 of it

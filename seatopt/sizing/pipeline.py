@@ -36,7 +36,7 @@ from .basins import basins
 from .certify import INFEASIBLE, MARGIN, diagnosis, failed, relative_gain, result, unsolved
 from .corner import corner_optimum
 from .descent import along, descend, repair, toward
-from .exact import FEASIBLE, Row, exact_row
+from .exact import FEASIBLE, Row, exact_case, exact_row
 from .ipopt import Work
 from .local import better, from_start, near_optimum
 from .model import Free, Sizing, SizingResult, design_values, free_variables, scaled
@@ -200,7 +200,7 @@ def _finish(
     seeds = ([first] if first is not None else []) + basins(rows, starts)
     seeds = seeds[: max(starts, 1)]
     if not seeds:
-        return failed(problem, "no design in the box could be simulated", t_start)
+        return failed(problem, _unsimulable(problem, free), t_start)
     if ceiling is not None:
         below = _below(problem, free, first, rows, ceiling)
         if below is not None:
@@ -238,6 +238,19 @@ def _finish(
     if best is None:
         return failed(problem, "IPOPT failed from every start", t_start)
     return result(problem, free, best, rows, t_start, len(seeds))
+
+
+def _unsimulable(problem: Sizing, free) -> str:
+    """Why no design of the box could be simulated: the force law's own refusal of the
+    box's centre (a hardening above every stiffness, a break inside the elastic range)."""
+    said = "no design in the box could be simulated"
+    values = design_values(problem, free, np.full(len(free), 0.5))
+    for case in problem.load_cases:
+        try:
+            exact_case(problem, values, case)
+        except ValueError as exc:
+            return f"{said}; at the box's centre the {case.axis} seat is refused: {exc}"
+    return said
 
 
 def _below(problem: Sizing, free, first, rows, ceiling: float) -> dict | None:

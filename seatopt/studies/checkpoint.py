@@ -67,13 +67,20 @@ class Checkpoint:
         self._repair()
         if not self.path.exists():
             return {}
+        try:
+            lines = self.path.read_text(encoding="utf-8").split("\n")
+        except UnicodeDecodeError as exc:
+            raise CheckpointError(
+                f"{self.path}: not a checkpoint (byte {exc.object[exc.start]:#04x} at "
+                f"offset {exc.start} is not UTF-8 text); run with --restart to start "
+                "afresh, or give another --out"
+            ) from None
         out: dict[str, Any] = {}
-        with self.path.open(encoding="utf-8") as f:
-            for number, text in enumerate(f, start=1):
-                if number == 1 and self._is_header(text):
-                    continue
-                key, result = self._parse(text, number)
-                out[key] = result
+        for number, text in enumerate(lines[:-1] if lines[-1] == "" else lines, start=1):
+            if number == 1 and self._is_header(text):
+                continue
+            key, result = self._parse(text, number)
+            out[key] = result
         return out
 
     def _is_header(self, text: str) -> bool:
