@@ -62,6 +62,7 @@ import numpy as np
 from scipy.optimize import least_squares
 from scipy.signal import filtfilt, freqz
 
+from .physics.plausible import MAX_PEAK_G
 from .physics.pulses import Composite, HalfSine, Trapezoid, check_samples, from_csv
 from .physics.units import G0
 
@@ -76,7 +77,7 @@ __all__ = [
     "fit_pulse",
     "FitResult",
     "plot_fit",
-    "MAX_SECONDARIES",
+    "MAX_FIT_SECONDARIES",
 ]
 
 CFC_CLASSES = (60, 180, 600, 1000)
@@ -114,6 +115,12 @@ def min_sample_rate(cfc: int) -> float:
 
 def _check_record(t: np.ndarray, a: np.ndarray, where: str = "record") -> None:
     check_samples(t, a, where, min_samples=_MIN_SAMPLES)
+    peak = float(np.max(np.abs(a)))
+    if peak > MAX_PEAK_G * G0:
+        raise ValueError(
+            f"{where}: a sample of {peak / G0:.4g} g exceeds {MAX_PEAK_G:g} g, more than any "
+            "crash pulse: check the column's unit"
+        )
     dt = np.diff(t)
     if np.max(dt) - np.min(dt) > 1e-6 * np.mean(dt):
         raise ValueError(
@@ -631,5 +638,5 @@ def plot_fit(fit: FitResult, title: str = "", g: float = G0):
     return fig
 
 
-MAX_SECONDARIES = 8
+MAX_FIT_SECONDARIES = 8
 """The most secondary pulses a fit tries: the report's model has one or two on a base."""

@@ -276,6 +276,14 @@ CLI_CASES = {
     "robust --workers 0": (f"robust {SIZING_P} --workers 0", ["--workers", "'0'"]),
     "robust --samples -5": (f"robust {SIZING_P} --samples -5", ["--samples", "'-5'"]),
     "robust --seed -1": (f"robust {SIZING_P} --seed -1", ["--seed", "'-1'", "≥ 0"]),
+    "fit-pulse a record in absurd g": (
+        "fit-pulse {tmp}/huge.csv",
+        ["huge.csv", "1e+300 g", "exceeds 1000 g"],
+    ),
+    "fit-pulse a row with a value too many": (
+        "fit-pulse {tmp}/wide.csv",
+        ["wide.csv", "row 11", "3 values", "2 columns"],
+    ),
     "fit-pulse --max-secondaries -1": (
         "fit-pulse {tmp}/r.csv --max-secondaries -1",
         ["--max-secondaries", "'-1'", "0 to 8"],
@@ -362,6 +370,10 @@ def test_a_bad_command_exits_2_with_one_clear_line(tmp_path, capsys, line, fragm
     (tmp_path / "latin1.toml").write_bytes('title = "siège"\n'.encode("latin-1"))
     (tmp_path / "deep.toml").write_text("a = " + "[" * 500 + "]" * 500 + "\n")
     (tmp_path / "r.csv").write_text("time (ms), a (g)\n0, 0\n1, 1\n2, 0\n")
+    rows = [f"{i}, {1e300 if 5 < i < 15 else 0}" for i in range(20)]
+    (tmp_path / "huge.csv").write_text("time (ms), a (g)\n" + "\n".join(rows) + "\n")
+    rows = [f"{i}, {i % 7}" + (", 3" if i == 9 else "") for i in range(20)]
+    (tmp_path / "wide.csv").write_text("time (ms), a (g)\n" + "\n".join(rows) + "\n")
     (tmp_path / "light.toml").write_text(PLAIN.format(mass="200 g", peak="20 g"))
     (tmp_path / "hard.toml").write_text(PLAIN.format(mass="200 lb", peak="20000 g"))
     (tmp_path / "massless.toml").write_text(MASSLESS)

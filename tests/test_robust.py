@@ -345,6 +345,10 @@ def test_shipped_robust_problem(tmp_path, capsys):
             {"occupant_mass": {"p5": "230 lb"}},
             "x.toml: robust.occupant_mass: p5 (104.326 kg) must not exceed p95",
         ),
+        (
+            {"occupant_mass": {"p95": "1e6 kg"}},
+            "x.toml: robust.occupant_mass: p95: occupant mass 1e+06 kg is outside 1–1000 kg",
+        ),
         ({"secondary_start": "random"}, "x.toml: robust.secondary_start: Input should be"),
         ({"samples": 0}, "x.toml: robust.samples: Input should be greater than or equal to 1"),
     ],

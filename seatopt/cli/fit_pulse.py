@@ -11,7 +11,7 @@ from typing import Any
 
 from ..files import save_figure, write_atomic
 from ..physics.units import G0
-from ..records import CFC_CLASSES, MAX_SECONDARIES, fit_pulse, plot_fit
+from ..records import CFC_CLASSES, MAX_FIT_SECONDARIES, fit_pulse, plot_fit
 from .options import add_verb, whole_number
 
 __all__ = ["register", "run"]
@@ -31,9 +31,9 @@ def register(subparsers: Any) -> None:
     p.add_argument("--cfc", type=int, default=60, choices=CFC_CLASSES, help="J211 class")
     p.add_argument(
         "--max-secondaries",
-        type=whole_number(0, MAX_SECONDARIES),
+        type=whole_number(0, MAX_FIT_SECONDARIES),
         default=3,
-        help=f"most secondaries tried (0 to {MAX_SECONDARIES})",
+        help=f"most secondaries tried (0 to {MAX_FIT_SECONDARIES})",
     )
     p.add_argument("--out", help="write the [pulse] table here (and a PNG beside it)")
     p.add_argument("--plot", help="PNG path (default: --out with .png; none without --out)")

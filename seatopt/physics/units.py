@@ -202,6 +202,14 @@ def _find_columns(header: list[str], dims: tuple[str, ...], path: str, g: float)
     return [found[d] for d in dims]
 
 
+def _trimmed(row: list[str]) -> list[str]:
+    """A CSV row without its trailing empty cells (a line ending in a comma)."""
+    end = len(row)
+    while end and not row[end - 1].strip():
+        end -= 1
+    return row[:end]
+
+
 def read_csv(path: str | Path, dims: tuple[str, ...], g: float = G0) -> list[np.ndarray]:
     """Read columns of a CSV file whose header carries units, into SI arrays.
 
@@ -242,8 +250,14 @@ def read_csv(path: str | Path, dims: tuple[str, ...], g: float = G0) -> list[np.
     if not rows:
         raise ValueError(f"{path}: the file is empty; expected a header row and samples")
     columns = _find_columns(rows[0], dims, path, g)
+    width = len(_trimmed(rows[0]))
     out: list[list[float]] = [[] for _ in dims]
     for i, row in enumerate(rows[1:], start=2):
+        if len(_trimmed(row)) > width:  # a value the header names no column for
+            raise ValueError(
+                f"{path}: row {i} has {len(_trimmed(row))} values but the header names "
+                f"{width} columns: {row!r}"
+            )
         for k, (j, scale) in enumerate(columns):
             try:
                 out[k].append(float(row[j]) * scale)

@@ -122,12 +122,11 @@ class NLP:
         The wide band (ε = 5e-3) is solved from the start with a small barrier parameter
         (:func:`seatopt.sizing.ipopt.ipopt_options`).  A solve that does not converge is
         not retried from a cold start with IPOPT's adaptive barrier and a continuation in
-        ε: over the randomized suite such retries converged in 4 of 34 solves, changed
-        no answer of a problem with a feasible seat, and took a quarter of IPOPT's
-        time.
-        A converged solve then takes the narrow stage (:meth:`narrow`, ε = 1e-4),
-        except for a probe, a sequence's windows (deferred, see :attr:`defers_narrow`)
-        and windows cut at an unloading.
+        ε: over the randomized suite 4 of the 19 such retries that ran converged, none
+        changed the answer of a problem with a feasible seat, and they took a quarter of
+        IPOPT's time.  A converged solve then takes the narrow stage (:meth:`narrow`,
+        ε = 1e-4), except for a probe, a sequence's windows (deferred, see
+        :attr:`defers_narrow`) and windows cut at an unloading.
 
         Parameters
         ----------

@@ -27,6 +27,7 @@ from pydantic import BeforeValidator, Field, ValidationError, model_validator
 
 from ..fileformat import ProblemError, Strict, describe_errors, quantity
 from ..physics import pulses
+from ..physics.plausible import check_mass
 
 __all__ = [
     "HYBRID_III_5TH_FEMALE",
@@ -120,6 +121,8 @@ class MassSpec(Strict):
 
     @model_validator(mode="after")
     def _ordered(self) -> MassSpec:
+        check_mass(self.p5, "p5")
+        check_mass(self.p95, "p95")
         if self.p5 > self.p95:
             raise ValueError(f"p5 ({self.p5:g} kg) must not exceed p95 ({self.p95:g} kg)")
         if self.distribution == "lognormal" and self.p5 == self.p95:
