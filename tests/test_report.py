@@ -185,3 +185,24 @@ def test_build_report_end_to_end(tmp_path):
     gap = re.search(r"\| \+(\d+\.\d+) g \(\+", md)
     assert gap and float(gap.group(1)) > 0
     assert not (out / "report.checkpoint.jsonl").exists()
+
+
+def test_a_report_does_not_discard_an_earlier_runs_points_unasked(tmp_path, capsys):
+    """``seatopt report`` into a folder whose checkpoint holds finished points of this very
+    study (problem file and points) refuses, before any work, to start afresh without
+    ``--resume`` or ``--restart``, as ``pareto`` and ``robust`` do: exit 2, the message
+    naming the checkpoint and both flags, the checkpoint untouched."""
+    from seatopt.cli import main
+    from seatopt.provenance import study
+    from seatopt.studies.executor import Checkpoint
+
+    problem, out = "problems/min-peak-transport-80.toml", tmp_path / "r"
+    out.mkdir()
+    saved = Checkpoint(out / report.CHECKPOINT, study(problem, {"points": 3}))
+    saved.add("point 0", {"done": True})
+    before = saved.path.read_bytes()
+    assert main(["report", problem, "--points", "3", "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert report.CHECKPOINT in err and "holds 1 finished point" in err
+    assert "--resume" in err and "--restart" in err
+    assert saved.path.read_bytes() == before

@@ -9,7 +9,14 @@ from typing import Any
 
 from ..studies.pareto import MAX_POINTS
 from ..studies.report import build_report
-from .options import add_arguments, add_verb, default_out, executor_from_args, whole_number
+from .options import (
+    add_arguments,
+    add_verb,
+    default_out,
+    executor_from_args,
+    keep_finished,
+    whole_number,
+)
 
 __all__ = ["register", "run"]
 
@@ -43,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
     args : argparse.Namespace
         The parsed command line: ``problem`` (the sizing file), ``out`` (the report's
         folder; None: ``out/report-<problem>``), ``points`` (of its Pareto front) and the
-        executor's ``workers``, ``dask`` and ``resume``.
+        executor's ``workers``, ``dask``, ``resume`` and ``restart``.
 
     Returns
     -------
@@ -54,7 +61,12 @@ def run(args: argparse.Namespace) -> int:
     try:
         with executor_from_args(args) as ex:
             written = build_report(
-                args.problem, out, points=args.points, executor=ex, resume=args.resume
+                args.problem,
+                out,
+                points=args.points,
+                executor=ex,
+                resume=args.resume,
+                guard=lambda path, record: keep_finished(path, record, args),
             )
     except KeyboardInterrupt:
         print("interrupted: the points done are kept; rerun with --resume to finish")

@@ -25,6 +25,7 @@ import html
 import io
 import json
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -34,7 +35,11 @@ from ..physics.units import G0
 from ..problem import SizingProblem, build_sizing, load_sizing
 from ..sizing import Sizing, SizingResult, worth_text
 
-__all__ = ["Block", "render_html", "render_markdown", "build_report"]
+__all__ = ["Block", "CHECKPOINT", "render_html", "render_markdown", "build_report"]
+
+CHECKPOINT = "report.checkpoint.jsonl"
+"""The file in a report's folder that holds its front's finished points until it is
+complete."""
 
 IN = 0.0254
 LBF = 4.4482216152605
@@ -593,6 +598,7 @@ def build_report(
     points: int | None = None,
     executor=None,
     resume: bool = False,
+    guard: Callable[[Path, dict], None] | None = None,
 ) -> list[Path]:
     """Solve a sizing problem, compute its front and write its report into ``out``.
 
@@ -608,6 +614,10 @@ def build_report(
         Where the solves run (the optimum and the front's points share it).
     resume : bool
         Take the points a previous, interrupted run saved in ``out``.
+    guard : callable, optional
+        Called with the checkpoint's path and the study's record before any work, to
+        refuse a run that would discard an earlier run's finished points
+        (:func:`seatopt.cli.options.keep_finished`).
 
     Returns
     -------
@@ -628,7 +638,10 @@ def build_report(
     spec = pareto.settings(problem, sizing, points=points)
     options = {"points": len(spec.limits)}
     prov = provenance(path, options)
-    checkpoint = Checkpoint(out / "report.checkpoint.jsonl", study(path, options))
+    record = study(path, options)
+    if guard is not None:
+        guard(out / CHECKPOINT, record)
+    checkpoint = Checkpoint(out / CHECKPOINT, record)
     front = pareto.pareto(
         sizing,
         spec,
