@@ -159,6 +159,14 @@ def read_toml(path: Path) -> dict:
         raise ProblemError(f"{path}: nested too deeply to read as TOML") from None
 
 
+def _dotted(loc: tuple) -> str:
+    """A validation error's location as the messages write keys: ``load_cases[0].axis``."""
+    key = ""
+    for part in loc:
+        key += f"[{part}]" if isinstance(part, int) else f".{part}" if key else str(part)
+    return key or "(top level)"
+
+
 def describe_errors(
     source, exc: ValidationError, doc: str = "docs/problem-format.md", data: Any = None
 ) -> str:
@@ -190,7 +198,7 @@ def describe_errors(
     for err, loc in zip(errors, locs, strict=True):
         if err["type"] == "too_short" and any(o[: len(loc)] == loc and o != loc for o in locs):
             continue
-        key = ".".join(str(p) for p in loc) or "(top level)"
+        key = _dotted(loc)
         msg = err["msg"].removeprefix("Value error, ")
         if err["type"] == "extra_forbidden":
             msg = f"unknown key (see {doc})"

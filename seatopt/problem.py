@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Annotated, Any, Literal, TypeVar
 import numpy as np
 from pydantic import (
     Field,
+    StrictBool,
     ValidationError,
     field_validator,
 )
@@ -66,7 +67,7 @@ class Occupant(Strict):
     """The occupant: mass (default 200 lb, the report's passenger) and weight on/off."""
 
     mass: Mass = Field(default=90.718474, gt=0)
-    weight: bool = False
+    weight: StrictBool = False
 
     @field_validator("mass")
     @classmethod
@@ -371,6 +372,12 @@ def _pulse(p: PulseSpec, source: str, g: float) -> pulses.Pulse:
             if p.column is not None
             else (round(p.delta_v / 0.3048) if p.delta_v is not None else 80)
         )
+        if p.delta_v is not None and column not in pulses.TABLE_I_COLUMNS:
+            raise ValueError(
+                f"pulse.delta_v: {p.delta_v:g} m/s ({p.delta_v / 0.3048:.4g} ft/s) is not a "
+                f"Table I column ({', '.join(map(str, pulses.TABLE_I_COLUMNS))} ft/s); a "
+                'bare number is read in m/s: write "130 ft/s"'
+            )
 
         def preset(deceleration: str) -> pulses.Pulse:
             return pulses.table_i(
@@ -480,7 +487,7 @@ class LoadCaseSpec(Strict):
     axis: Literal["longitudinal", "lateral", "vertical"]
     pulse: PulseSpec
     secondary: Literal["fixed", "worst"] = "fixed"
-    weight: bool | None = None
+    weight: StrictBool | None = None
 
 
 class MassModelSpec(Strict):
@@ -505,7 +512,7 @@ class OptionsSpec(Strict):
     method: Literal["collocation", "shooting"] = "collocation"
     intervals: int = Field(default=60, ge=10, le=2000)
     starts: int = Field(default=3, ge=1, le=50)
-    polish: bool = False
+    polish: StrictBool = False
 
 
 class SizingProblem(Strict):

@@ -7,6 +7,7 @@ there as ``bad.csv`` and must also name that file.
 
 from __future__ import annotations
 
+import os
 import re
 import shlex
 
@@ -386,6 +387,21 @@ def test_a_bad_command_exits_2_with_one_clear_line(tmp_path, capsys, line, fragm
     assert not re.search(r"(\S+\.toml): \1:", last), f"names its file twice: {last}"
 
 
+@pytest.mark.skipif(not os.path.isdir("/proc/self"), reason="needs Linux's /proc")
+def test_an_out_folder_on_a_file_system_that_takes_no_file_is_refused_first(capsys):
+    """/proc grants a folder's permissions but takes no new file: the --out check makes
+    (and removes) a temporary file there, so the refusal comes before any work and names
+    --out, not after the work with a bare "No such file or directory"."""
+    from seatopt.cli import main
+
+    code = main(["simulate", PLAIN_P, "--out", "/proc/seatopt-out"])
+    out, err = capsys.readouterr()
+    assert code == 2 and "Traceback" not in err
+    last = err.strip().splitlines()[-1]
+    assert "--out /proc/seatopt-out" in last and "cannot write into /proc" in last
+    assert out == ""  # refused before the simulation printed its figures
+
+
 def test_a_fault_of_seatopt_exits_1_asking_for_a_report(capsys, monkeypatch):
     """A fault that is not the user's (here an arbitrary RuntimeError inside the verb):
     exit 1, one line asking for a report, the traceback only under --debug."""
@@ -529,7 +545,12 @@ SIZING_EDITS = {
         'axis = "vertical"',
         ["load_cases[0].axis", "'vertical'"],
     ),
-    "load case without a name": ('name = "transport 80 ft/s"\n', "", ["load_cases.0.name"]),
+    "load case weight as a word": (
+        'axis = "longitudinal"\n',
+        'axis = "longitudinal"\nweight = "yes"\n',
+        ["load_cases[0].weight", "valid boolean", "'yes'"],
+    ),
+    "load case without a name": ('name = "transport 80 ft/s"\n', "", ["load_cases[0].name"]),
     "load case name twice": (
         "[objective]",
         f'[[load_cases]]\nname = "transport 80 ft/s"\naxis = "longitudinal"\n{T80}\n[objective]',
@@ -658,6 +679,11 @@ PLAIN_EDITS = {
         'delta_v = "80 ft/s"',
         'delta_v = "80 ft/s"\ncolumn = 50',
         ["pulse.column", "not both"],
+    ),
+    "pulse delta_v a bare number": (
+        'delta_v = "80 ft/s"',
+        "delta_v = 130",
+        ["pulse.delta_v", "130 m/s", "426.5 ft/s", "bare number", "m/s"],
     ),
     "pulse column 100": ('delta_v = "80 ft/s"', 'delta_v = "100 ft/s"', ["pulse", "100"]),
     "occupant in grams": ('mass = "200 lb"', 'mass = "200 g"', ["occupant.mass", "1000 kg"]),

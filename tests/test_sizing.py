@@ -171,3 +171,39 @@ def test_along_finds_the_first_design_that_holds_on_a_ray():
     back = got.s - 2.0 ** (1 - REPAIR_STEPS) * (got.s - s)
     assert exact_row(sizing, free, back).violation > FEASIBLE
     assert along(sizing, free, s, np.array([-1.0, 0.0]), reach=0.05) is None
+
+
+def test_what_relaxing_a_limit_is_worth_reads_as_the_change_per_unit_of_room():
+    """``worth_text`` gives the objective's change per unit of room: a bound at its min is
+    relaxed downward, so a derivative d f*/d(bound) of +1.721 g per Hz (raising the min
+    raises the peak) reads "-1.721 g per Hz lower" (a wrong sign there told a user that
+    lowering the bound raises the peak); a bound at its max is relaxed upward, its
+    derivative read as is; a length bound is priced per inch like the stroke limit
+    (-39.37 kg per m is -1 kg per inch)."""
+    from seatopt.sizing import worth_text
+
+    low = {"constraint": "bound: soft_frequency at its min", "per": "soft_frequency"}
+    assert worth_text({**low, "d_objective_d_limit": 1.721, "unit": "g"}) == (
+        "-1.721 g per Hz lower"
+    )
+    high = {"constraint": "bound: break_stroke at its max", "per": "break_stroke"}
+    assert worth_text({**high, "d_objective_d_limit": -1 / 0.0254, "unit": "kg"}) == (
+        "-1 kg per inch higher"
+    )
+    stroke = {"constraint": "stroke", "per": "m", "d_objective_per_inch": -0.5, "unit": "g"}
+    assert worth_text(stroke) == "-0.5 g per inch more"
+
+
+def test_worst_starts_name_the_peak_and_the_stroke_where_they_differ():
+    """A seat that holds its strength has a flat peak over the secondary's starts, so the
+    peak's worst start (here 0) says nothing where the stroke binds: both are given where
+    they differ by more than 0.05 ms, one where they agree, none for a fixed timing."""
+    from seatopt.sizing import starts_text
+
+    assert starts_text({"worst_secondary_start_s": 0.0, "worst_stroke_start_s": 0.0479}) == (
+        "0.0 ms (peak), 47.9 ms (stroke)"
+    )
+    assert starts_text({"worst_secondary_start_s": 0.02, "worst_stroke_start_s": 0.02002}) == (
+        "20.0 ms"
+    )
+    assert starts_text({"worst_secondary_start_s": None, "worst_stroke_start_s": None}) == ""

@@ -356,3 +356,50 @@ def test_a_box_whose_every_design_the_force_law_refuses_says_why():
     assert result.status == "failed"
     assert "no design in the box could be simulated" in result.message
     assert "hardening" in result.message and "must be below k" in result.message
+
+
+def test_a_round_that_holds_beats_the_descended_design_when_no_round_verifies():
+    """A vertical troop seat in Table I cargo 130 ft/s, weight on, secondary at its worst
+    start; elastic–plastic with strength, plateau and natural frequency free, 8 in of
+    stroke, 20 g (a new user's problem).  IPOPT's budget runs out in the round that holds,
+    so nothing verifies; the descended design alone gives 13.30 g.  Independent
+    reference: at 25 Hz with the plateau at the strength, the least strength whose worst
+    stroke (batch simulator, worst start to 1e-6 s) fits 8 in, by bisection: about
+    12.90 g, a feasible seat.  Expected: ``local`` (no optimum proved), verified, within
+    0.5 % of that seat, holding at its worst start; the wrong answer caught is the
+    descended design, 3 % above."""
+    from seatopt import batch, seats
+    from seatopt.physics.units import G0
+
+    mass, limit = 200 * 0.45359237, 8 * 0.0254
+    pulse = pulses.table_i(category="cargo", delta_v=130, direction="vertical")
+    g = lambda v: v * mass * G0  # noqa: E731 - a force of v g of the occupant
+    seat_axis = Axis(
+        "vertical",
+        "elastic-plastic",
+        {  # in the order of the user's file: the screen's sample follows it
+            "strength": Var(g(6), g(30)),
+            "natural_frequency": Var(4.0, 25.0),
+            "plateau": Var(g(4), g(30)),
+        },
+        stroke_limit=limit,
+        peak_limit=20 * G0,
+    )
+    case = LoadCase("cargo 130 vertical", "vertical", pulse, worst=True, weight=True)
+    result = solve(Sizing(axes=(seat_axis,), load_cases=(case,), mass=mass))
+
+    def stroke(strength_g: float) -> float:
+        k = (2 * math.pi * 25.0) ** 2 * mass
+        seat = seats.ElasticPlastic(stiffness=k, strength=g(strength_g))
+        wc = batch.worst_case(seat, pulse, mass=mass, of=("stroke",), weight=True)
+        return wc["stroke"].value
+
+    lo, hi = 10.0, 16.0  # 10 g overruns the stroke, 16 g holds
+    assert stroke(lo) > limit > stroke(hi)
+    for _ in range(30):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if stroke(mid) > limit else (lo, mid)
+    assert result.status == "local" and result.verified
+    assert result.objective["value"] <= hi * 1.005, (result.objective, hi)
+    held = result.load_cases[0]
+    assert held["max_stroke_m"] <= limit and not held["broke"] and held["peak_g"] <= 20.0

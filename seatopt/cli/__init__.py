@@ -13,6 +13,7 @@ import argparse
 import importlib
 import os
 import sys
+import tempfile
 import traceback
 from pathlib import Path
 
@@ -46,9 +47,10 @@ def _parser(verb: str | None = None) -> argparse.ArgumentParser:
 
 
 def _check_out(out: str, is_file: bool, flag: str = "--out") -> None:
-    """Refuse an output path that cannot be written, before any work and without creating
-    anything: a folder that is a file (or the reverse), or one under a file or a folder
-    without write permission."""
+    """Refuse an output path that cannot be written, before any work and without leaving
+    anything: a folder that is a file (or the reverse), one under a file or a folder
+    without write permission, or one on a file system that takes no new file there (a
+    temporary file is made and removed at once)."""
     from ..problem import ProblemError
 
     path = Path(out)
@@ -62,6 +64,11 @@ def _check_out(out: str, is_file: bool, flag: str = "--out") -> None:
         raise ProblemError(f"{flag} {out}: {there} is a file; give a folder to write into")
     if not os.access(there, os.W_OK | os.X_OK):
         raise ProblemError(f"{flag} {out}: no permission to write into {there}")
+    try:  # what the permissions allow, the file system may not (read-only, /proc)
+        with tempfile.TemporaryFile(dir=there):
+            pass
+    except OSError as exc:
+        raise ProblemError(f"{flag} {out}: cannot write into {there} ({exc.strerror})") from None
 
 
 def _internal_error(exc: BaseException, debug: bool) -> int:

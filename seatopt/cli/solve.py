@@ -86,7 +86,7 @@ def run(args: argparse.Namespace) -> int:
 
 
 def _print_solution(title: str, sizing: Sizing, result: SizingResult) -> None:
-    from ..sizing import worth_text
+    from ..sizing import starts_text, worth_text
 
     print(f"{title}\n")
     obj = result.objective or {}
@@ -118,8 +118,8 @@ def _print_solution(title: str, sizing: Sizing, result: SizingResult) -> None:
             parts.append(f"{k} {v:.5g} {unit[0]}{extra}")
         print(f"  {axis:17s} " + "\n                    ".join(parts))
     for lc in result.load_cases:
-        timing = lc["worst_secondary_start_s"]
-        when = "" if timing is None else f", worst secondary start {timing * 1e3:.1f} ms"
+        when = starts_text(lc)
+        when = when and f", worst secondary start {when}"
         print(
             f"  {lc['name']:17s} peak {lc['peak_g']:.2f} g, stroke {lc['max_stroke_m'] * 1e3:.1f}"
             f" mm, beyond elastic {lc['post_elastic_energy_J']:.0f} J{when}"

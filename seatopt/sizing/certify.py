@@ -13,7 +13,16 @@ from ..physics.seats import ElasticPlastic
 from .exact import FEASIBLE, Exact, Row, exact_row
 from .model import Free, Sizing, SizingResult, design_values
 
-__all__ = ["result", "failed", "unsolved", "diagnosis", "worth_text", "INFEASIBLE", "MARGIN"]
+__all__ = [
+    "result",
+    "failed",
+    "unsolved",
+    "diagnosis",
+    "starts_text",
+    "worth_text",
+    "INFEASIBLE",
+    "MARGIN",
+]
 
 MARGIN = 1e-3
 """A screened design better than the answer by more than this (relative) makes it local."""
@@ -174,6 +183,7 @@ def result(
                 "max_stroke_m": e.stroke,
                 "post_elastic_energy_J": e.post_elastic,
                 "worst_secondary_start_s": e.peak_start if case.worst else None,
+                "worst_stroke_start_s": e.stroke_start if case.worst else None,
                 "broke": e.broke,
                 "dri": e.dri if problem.axis(case.axis).dri_limit is not None else None,
             }
@@ -291,11 +301,43 @@ def diagnosis(problem: Sizing, exact: list[Exact]) -> dict:
     }
 
 
-_SI_UNIT = {"natural_frequency": "Hz", "soft_frequency": "Hz", "break_stroke": "m", "stroke": "m"}
+_BOUND_UNIT = {
+    "natural_frequency": ("Hz", 1.0),
+    "soft_frequency": ("Hz", 1.0),
+    "break_stroke": ("inch", 0.0254),
+    "stroke": ("inch", 0.0254),
+}
+"""The unit a design variable's bound is priced in, and its size in SI (lengths per inch,
+as the stroke limit is; forces per newton)."""
+
+
+def starts_text(case: dict) -> str:
+    """A load case's worst secondary starts as text: one time where the peak's and the
+    stroke's agree (to 0.05 ms), else both, named (the peak of a seat that holds its
+    strength is flat over the starts, so its start says little where the stroke binds).
+
+    Parameters
+    ----------
+    case : dict
+        A row of ``SizingResult.load_cases``.
+
+    Returns
+    -------
+    str
+        The start(s) in ms; empty for a load case with a fixed timing.
+    """
+    peak, stroke = case["worst_secondary_start_s"], case.get("worst_stroke_start_s")
+    if peak is None:
+        return ""
+    if stroke is None or abs(stroke - peak) < 5e-5:
+        return f"{peak * 1e3:.1f} ms"
+    return f"{peak * 1e3:.1f} ms (peak), {stroke * 1e3:.1f} ms (stroke)"
 
 
 def worth_text(active: dict) -> str:
-    """What relaxing an active constraint or bound is worth, as text.
+    """What relaxing an active constraint or bound is worth, as text: the objective's
+    change per unit the limit is relaxed by, so that a gain reads negative whichever way
+    the limit moves (a bound at its min is relaxed downward).
 
     Parameters
     ----------
@@ -305,17 +347,20 @@ def worth_text(active: dict) -> str:
     Returns
     -------
     str
-        The objective's change per unit of the limit: per inch of stroke, per g of peak,
-        per unit of DRI, or per SI unit of a design variable's bound.
+        The change per inch more stroke, per g more peak, per unit more DRI, or per unit
+        a design variable's bound is relaxed (an inch of a length, a hertz, a newton).
     """
+    unit = active["unit"]
     if active["constraint"].startswith("bound"):
-        per = _SI_UNIT.get(active["per"], "N")
-        return f"{active['d_objective_d_limit']:+.4g} {active['unit']} per {per} of the bound"
+        per, size = _BOUND_UNIT.get(active["per"], ("N", 1.0))
+        lower = active["constraint"].endswith("at its min")
+        change = active["d_objective_d_limit"] * size * (-1.0 if lower else 1.0)
+        return f"{change:+.4g} {unit} per {per} {'lower' if lower else 'higher'}"
     if active["per"] == "m":
-        return f"{active['d_objective_per_inch']:+.4g} {active['unit']} per inch"
+        return f"{active['d_objective_per_inch']:+.4g} {unit} per inch more"
     if active["per"] == "DRI":
-        return f"{active['d_objective_d_limit']:+.4g} {active['unit']} per unit of DRI"
-    return f"{active['d_objective_per_g']:+.4g} {active['unit']} per g"
+        return f"{active['d_objective_d_limit']:+.4g} {unit} per unit more DRI"
+    return f"{active['d_objective_per_g']:+.4g} {unit} per g more"
 
 
 def _active(problem: Sizing, free: list[Free], cand: dict) -> list[dict]:

@@ -78,8 +78,9 @@ def from_start(
     -------
     dict or None
         The best round's candidate (:func:`candidate`; under ``"near"`` a converged
-        optimum a sliver over a limit, if another round found one), or None if no round
-        ran.
+        optimum a sliver over a limit, if another round found one; under ``"held"`` the
+        lowest design of a round that holds at its true worst start, converged or not,
+        if it is not the best itself), or None if no round ran.
     """
     backoff: dict = {}
     extra: list = []
@@ -88,7 +89,7 @@ def from_start(
         # the start's own run unloads before its largest stroke, which the memoryless law
         # of one window cannot follow: cut there from the first round
         cut, scens = True, scenarios(problem, exact0, cut=True)
-    best = near = None
+    best = near = held = None
     method = problem.method
     nlp = w = None
     work = Work() if work is None else work
@@ -122,6 +123,9 @@ def from_start(
             best = cand
         if near_optimum(cand) and (near is None or cand["objective"] < near["objective"]):
             near = cand
+        lower = held is None or cand["objective"] < held["objective"]
+        if cand["violation"] <= FEASIBLE and lower:
+            held = cand
         short = _horizon_short(scens, exact)
         if cand["verified"] and not short:
             if not trust_edge(cand["s"], s0):
@@ -157,6 +161,8 @@ def from_start(
     if problem.polish and best is not None and best["verified"]:
         for _ in range(2):
             best = _polished(problem, free, best, verbose)
+    if best is not None and held is not None and held is not best:
+        best = {**best, "held": held}  # a design that holds, from a round IPOPT did not finish
     if best is not None and near is not None and near is not best:
         best = {**best, "near": near}  # a round's optimum in another basin, a sliver over
     return best

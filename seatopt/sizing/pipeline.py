@@ -218,7 +218,7 @@ def _finish(
         say("vertex: every limit has slack and the objective rises into the box: optimal")
         return result(problem, free, _vertex_candidate(problem, free, vertex), rows, t_start, 0)
     best = _local_solves(problem, free, seeds, max_rounds, verbose, say, budget)
-    exact = _best_exact(problem, free, rows)
+    exact, said = _lowest_held(problem, free, _best_exact(problem, free, rows), best)
     if best is not None and not best["verified"]:
         best = _repaired(problem, free, best, exact, rows) or best
     elif best is not None and best.get("near") is not None:
@@ -226,7 +226,6 @@ def _finish(
     if exact is not None and (
         best is None or not best["verified"] or exact.objective < best["objective"] * (1 - MARGIN)
     ):
-        said = "the best descended design, exact at the worst start: no local solve beat it"
         best = unsolved(problem, free, exact, said)
         best["verified"] = True
     if rows and (best is None or best["violation"] > FEASIBLE):
@@ -280,7 +279,7 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
     suite that made the slowest solves two to four times slower and changed two statuses
     of 60."""
     work = Work(budget * max(relative_size(problem, seeds[0].exact), 1.0))
-    best, verdict = None, False
+    best, verdict, held = None, False, None
     for k, seed in enumerate(seeds):
         if work.spent():
             say(
@@ -298,11 +297,16 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
         if cand is None:
             continue
         say(f"local solve {k + 1} of {len(seeds)}: {_cand_text(problem, cand)}")
+        for c in (cand, cand.get("held")):
+            if c is not None and c["violation"] <= FEASIBLE:
+                held = c if held is None or c["objective"] < held["objective"] else held
         if best is None or better(cand, best):
             best = cand
         verdict = verdict or cand["stats"]["return_status"] in INFEASIBLE
     if best is not None and verdict and best["violation"] > FEASIBLE:
         best = {**best, "infeasible_detected": True}  # IPOPT's verdict from one start
+    if best is not None:
+        best = {**best, "held": held}
     return best
 
 
@@ -398,6 +402,22 @@ def _repaired(problem: Sizing, free, cand: dict, exact, rows, gap: float = REPAI
         **dict(violation=fixed.violation, verified=True, message=said),
         "repair_gap": max(-gain, 0.0),
     }
+
+
+def _lowest_held(problem: Sizing, free, exact, best: dict | None):
+    """The best exact design and what it is: the best descended design, or a local solve's
+    round that holds at its true worst start where that is lower (IPOPT stopped before
+    converging there, so it is no optimum, but it is a seat that holds: on a worst-timing
+    problem whose budget ran out, 3 % below the descended design)."""
+    said = "the best descended design, exact at the worst start: no local solve beat it"
+    held = None if best is None else best.get("held")
+    if held is None or (exact is not None and held["objective"] >= exact.objective):
+        return exact, said
+    row = exact_row(problem, free, np.asarray(held["s"]))
+    if row is None or row.violation > FEASIBLE:
+        return exact, said
+    why = held["stats"]["return_status"]
+    return row, f"a local solve's round that holds at the worst start ({why}): no optimum proved"
 
 
 def _best_exact(problem: Sizing, free, rows):

@@ -33,7 +33,7 @@ import numpy as np
 
 from ..physics.units import G0
 from ..problem import SizingProblem, build_sizing, load_sizing
-from ..sizing import Sizing, SizingResult, worth_text
+from ..sizing import Sizing, SizingResult, starts_text, worth_text
 
 __all__ = ["Block", "CHECKPOINT", "render_html", "render_markdown", "build_report"]
 
@@ -392,14 +392,14 @@ def _design_blocks(sizing: Sizing, record: dict) -> list[Block]:
     blocks.append(Block("table", header=("axis", "parameter", "value"), rows=tuple(rows)))
     cases = []
     for lc in record["load_cases"]:
-        start = lc["worst_secondary_start_s"]
+        start = starts_text(lc)
         cases.append(
             (
                 lc["name"],
                 f"{lc['peak_g']:.2f} g",
                 _length(lc["max_stroke_m"]),
                 _energy(lc["post_elastic_energy_J"]),
-                "–" if start is None else f"{start * 1e3:.1f} ms",
+                start or "–",
                 "yes" if lc["broke"] else "no",
             )
         )
@@ -441,10 +441,12 @@ def _active_blocks(record: dict) -> list[Block]:
     blocks += [
         Block(
             "p",
-            "IPOPT's multiplier λ of each active limit (scaled so that the limit is 1) and "
-            "the derivative of the optimum with respect to the limit, d objective / d limit "
-            "= −λ·(objective scale)/(limit): a negative value means more room lowers the "
-            "objective.",
+            "IPOPT's multiplier λ of each active limit (scaled so that the limit is 1), "
+            "the derivative of the optimum with respect to the limit's value, d objective "
+            "/ d limit = −λ·(objective scale)/(limit), and what relaxing the limit is "
+            "worth: the objective's change per unit of room given (a stroke or peak limit "
+            "raised, a bound at its max raised, a bound at its min lowered), negative "
+            "where the room lowers the objective.",
         ),
         Block(
             "table",
@@ -453,7 +455,7 @@ def _active_blocks(record: dict) -> list[Block]:
                 "axis",
                 "multiplier λ",
                 "d objective / d limit",
-                "in the file's units",
+                "relaxing it is worth",
             ),
             rows=tuple(rows),
         ),

@@ -10,7 +10,15 @@ sampled records in :mod:`.record`; the report's Table I and the 14 CFR x.562 tes
 """
 
 from .base import Form, Pulse
-from .presets import CFR_562, DIRECTION_FACTORS, TABLE_I, TABLE_I_RISE, cfr_562, table_i
+from .presets import (
+    CFR_562,
+    DIRECTION_FACTORS,
+    TABLE_I,
+    TABLE_I_COLUMNS,
+    TABLE_I_RISE,
+    cfr_562,
+    table_i,
+)
 from .record import Record, check_samples, from_csv
 from .shapes import (
     RISE_SHAPES,
@@ -29,6 +37,7 @@ __all__ = [
     "DIRECTION_FACTORS",
     "RISE_SHAPES",
     "TABLE_I",
+    "TABLE_I_COLUMNS",
     "TABLE_I_RISE",
     "Composite",
     "Form",

@@ -15,7 +15,15 @@ from .base import Pulse
 from .shapes import HalfSine, Triangle, trapezoid_of_duration, triangle
 from .sums import Composite
 
-__all__ = ["CFR_562", "DIRECTION_FACTORS", "TABLE_I", "TABLE_I_RISE", "cfr_562", "table_i"]
+__all__ = [
+    "CFR_562",
+    "DIRECTION_FACTORS",
+    "TABLE_I",
+    "TABLE_I_COLUMNS",
+    "TABLE_I_RISE",
+    "cfr_562",
+    "table_i",
+]
 
 # --------------------------------------------------------------------------- Table I
 
@@ -26,7 +34,9 @@ Each entry: primary peak (g), pulse duration (s), rise time (s, or ``None`` for 
 secondary peak (g) and duration (s), and the second-deceleration primary and secondary
 magnitudes (g) for a 180 ft/s landing speed.
 """
-_COLUMNS = [50, 80, 130, 180]
+TABLE_I_COLUMNS = (50, 80, 130, 180)
+"""Table I's columns: the velocity changes (ft/s) it gives pulses for."""
+_COLUMNS = list(TABLE_I_COLUMNS)
 _ROWS: dict[str, dict[str, list[float | None]]] = {
     "transport": dict(
         primary=[12, 18, 20, 20],
