@@ -376,7 +376,7 @@ def _pulse(p: PulseSpec, source: str, g: float) -> pulses.Pulse:
             raise ValueError(
                 f"pulse.delta_v: {p.delta_v:g} m/s ({p.delta_v / 0.3048:.4g} ft/s) is not a "
                 f"Table I column ({', '.join(map(str, pulses.TABLE_I_COLUMNS))} ft/s); a "
-                'bare number is read in m/s: write "130 ft/s"'
+                'number without a unit is read in m/s (write "130 ft/s")'
             )
 
         def preset(deceleration: str) -> pulses.Pulse:

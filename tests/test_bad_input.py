@@ -683,7 +683,7 @@ PLAIN_EDITS = {
     "pulse delta_v a bare number": (
         'delta_v = "80 ft/s"',
         "delta_v = 130",
-        ["pulse.delta_v", "130 m/s", "426.5 ft/s", "bare number", "m/s"],
+        ["pulse.delta_v", "130 m/s", "426.5 ft/s", "without a unit is read in m/s"],
     ),
     "pulse column 100": ('delta_v = "80 ft/s"', 'delta_v = "100 ft/s"', ["pulse", "100"]),
     "occupant in grams": ('mass = "200 lb"', 'mass = "200 g"', ["occupant.mass", "1000 kg"]),

@@ -111,7 +111,7 @@ kind = "table_i"
         ),
         (BASE.format(strength="28 g").replace("11.5 Hz", "-3 Hz"), "seat.natural_frequency"),
         ("[seat]\nlaw = 'rubber'\n[pulse]\nkind = 'table_i'\n", "seat.law"),
-        (BASE.format(strength="28 g") + "delta_v = '77 ft/s'\n", "delta_v must be one of"),
+        (BASE.format(strength="28 g") + "delta_v = '77 ft/s'\n", "is not a Table I column"),
         ("this is not toml", "not valid TOML"),
         (BASE.format(strength="28 g") + "kind2 = 1\n", "unknown key"),
     ],
