@@ -1,7 +1,7 @@
 """Optimal seat sizing: the problem's model and the solver's pipeline of stages
 (screen → basins → local solves → certify, :mod:`seatopt.sizing.pipeline`)."""
 
-from .certify import starts_text, worth_text
+from .certify import limit_unit, starts_text, worth_text
 from .exact import FEASIBLE
 from .model import FAMILIES, Axis, LoadCase, MassModel, Sizing, SizingResult, Var
 from .pipeline import solve
@@ -14,6 +14,7 @@ __all__ = [
     "Sizing",
     "SizingResult",
     "solve",
+    "limit_unit",
     "starts_text",
     "worth_text",
     "FAMILIES",

@@ -18,6 +18,7 @@ __all__ = [
     "failed",
     "unsolved",
     "diagnosis",
+    "limit_unit",
     "starts_text",
     "worth_text",
     "INFEASIBLE",
@@ -301,14 +302,27 @@ def diagnosis(problem: Sizing, exact: list[Exact]) -> dict:
     }
 
 
-_BOUND_UNIT = {
-    "natural_frequency": ("Hz", 1.0),
-    "soft_frequency": ("Hz", 1.0),
-    "break_stroke": ("inch", 0.0254),
-    "stroke": ("inch", 0.0254),
-}
-"""The unit a design variable's bound is priced in, and its size in SI (lengths per inch,
-as the stroke limit is; forces per newton)."""
+_SI_UNIT = {"natural_frequency": "Hz", "soft_frequency": "Hz", "break_stroke": "m", "stroke": "m"}
+"""The SI unit of a bounded design variable (a force's is N)."""
+
+
+def limit_unit(active: dict) -> str:
+    """The SI unit of an active row's limit, the unit of its d objective / d limit.
+
+    Parameters
+    ----------
+    active : dict
+        A row of ``SizingResult.active``.
+
+    Returns
+    -------
+    str
+        ``m`` (a stroke, or a length bound), ``m/s^2`` (a peak limit), ``DRI``, ``Hz`` or
+        ``N`` (a frequency's or a force's bound).
+    """
+    if active["constraint"].startswith("bound"):
+        return _SI_UNIT.get(active["per"], "N")
+    return active["per"]
 
 
 def starts_text(case: dict) -> str:
@@ -352,7 +366,8 @@ def worth_text(active: dict) -> str:
     """
     unit = active["unit"]
     if active["constraint"].startswith("bound"):
-        per, size = _BOUND_UNIT.get(active["per"], ("N", 1.0))
+        per = limit_unit(active)
+        per, size = ("inch", 0.0254) if per == "m" else (per, 1.0)
         lower = active["constraint"].endswith("at its min")
         change = active["d_objective_d_limit"] * size * (-1.0 if lower else 1.0)
         return f"{change:+.4g} {unit} per {per} {'lower' if lower else 'higher'}"

@@ -33,7 +33,7 @@ import numpy as np
 
 from ..physics.units import G0
 from ..problem import SizingProblem, build_sizing, load_sizing
-from ..sizing import Sizing, SizingResult, starts_text, worth_text
+from ..sizing import Sizing, SizingResult, limit_unit, starts_text, worth_text
 
 __all__ = ["Block", "CHECKPOINT", "render_html", "render_markdown", "build_report"]
 
@@ -434,7 +434,7 @@ def _active_blocks(record: dict) -> list[Block]:
                 a["constraint"],
                 a["axis"],
                 f"{a['multiplier']:.4g}",
-                f"{a['d_objective_d_limit']:+.4g} {a['unit']} per {a['per']}",
+                f"{a['d_objective_d_limit']:+.4g} {a['unit']} per {limit_unit(a)}",
                 worth,
             )
         )
