@@ -1,4 +1,4 @@
-"""IPOPT as the sizing NLP uses it: the solvers of one NLP (:class:`Ipopt`), their options,
+"""IPOPT as the sizing NLP uses it: the solver of one NLP (:class:`Ipopt`), its options,
 iteration cap and work budget (:class:`Work`), the smoothing bands of the two stages and
 the return statuses that count as converged.
 
@@ -196,6 +196,7 @@ class _IterationCap(ca.Callback):
         self.limit: int | None = None
         self.count = 0
         self.guard = math.inf
+        self.clock = 0.0  # the CPU clock at the last call (or the arming)
         self.bounds: tuple[np.ndarray, np.ndarray] | None = None
         self.feasible = False  # an iterate seen so far met every constraint
         self.outside = 0  # checks in a row since, far outside the constraints
@@ -267,7 +268,7 @@ def ipopt_options(options: dict[str, Any], cap: _IterationCap) -> dict[str, Any]
     options : dict
         Extra CasADi/IPOPT options, overriding these.
     cap : _IterationCap
-        The iteration callback, called every ``_IterationCap.STEP`` iterations.
+        The iteration callback, called every ``_IterationCap.EVERY`` iterations.
 
     Returns
     -------

@@ -79,8 +79,8 @@ def from_start(
     dict or None
         The best round's candidate (:func:`candidate`; under ``"near"`` a converged
         optimum a sliver over a limit, if another round found one; under ``"held"`` the
-        lowest design of a round that holds at its true worst start, converged or not,
-        if it is not the best itself), or None if no round ran.
+        lowest round that holds at its true worst start, converged or not, or None), or
+        None if no round ran.
     """
     backoff: dict = {}
     extra: list = []
@@ -161,8 +161,8 @@ def from_start(
     if problem.polish and best is not None and best["verified"]:
         for _ in range(2):
             best = _polished(problem, free, best, verbose)
-    if best is not None and held is not None and held is not best:
-        best = {**best, "held": held}  # a design that holds, from a round IPOPT did not finish
+    if best is not None:
+        best = {**best, "held": held}  # perhaps from a round IPOPT did not finish
     if best is not None and near is not None and near is not best:
         best = {**best, "near": near}  # a round's optimum in another basin, a sliver over
     return best

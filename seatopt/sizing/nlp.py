@@ -172,7 +172,7 @@ class NLP:
         -------
         (ndarray, dict) or None
             The narrow solution and IPOPT's statistics (as :meth:`solve`'s), or None if
-            IPOPT does not converge within ``cap``.
+            IPOPT does not converge within ``cap`` (or the work budget is spent).
         """
         cap = NARROW_CAP if cap is None else cap
         if self.work.spent():

@@ -36,7 +36,7 @@ from .basins import basins
 from .certify import INFEASIBLE, MARGIN, diagnosis, failed, relative_gain, result, unsolved
 from .corner import corner_optimum
 from .descent import along, descend, repair, toward
-from .exact import FEASIBLE, Row, exact_case, exact_row
+from .exact import FEASIBLE, Row, exact_case, exact_row, row
 from .ipopt import Work
 from .local import better, from_start, near_optimum
 from .model import Free, Sizing, SizingResult, design_values, free_variables, scaled
@@ -297,9 +297,9 @@ def _local_solves(problem, free, seeds, max_rounds, verbose, say, budget) -> dic
         if cand is None:
             continue
         say(f"local solve {k + 1} of {len(seeds)}: {_cand_text(problem, cand)}")
-        for c in (cand, cand.get("held")):
-            if c is not None and c["violation"] <= FEASIBLE:
-                held = c if held is None or c["objective"] < held["objective"] else held
+        lowest = cand["held"]
+        if lowest is not None and (held is None or lowest["objective"] < held["objective"]):
+            held = lowest
         if best is None or better(cand, best):
             best = cand
         verdict = verdict or cand["stats"]["return_status"] in INFEASIBLE
@@ -413,11 +413,9 @@ def _lowest_held(problem: Sizing, free, exact, best: dict | None):
     held = None if best is None else best.get("held")
     if held is None or (exact is not None and held["objective"] >= exact.objective):
         return exact, said
-    row = exact_row(problem, free, np.asarray(held["s"]))
-    if row is None or row.violation > FEASIBLE:
-        return exact, said
     why = held["stats"]["return_status"]
-    return row, f"a local solve's round that holds at the worst start ({why}): no optimum proved"
+    found = row(problem, held["values"], held["s"], held["exact"])  # already exact
+    return found, f"a local solve's round that holds at the worst start ({why}): no optimum proved"
 
 
 def _best_exact(problem: Sizing, free, rows):
